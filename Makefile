@@ -29,8 +29,10 @@ test: build
 test-asan:
 	@$(MAKE) --no-print-directory test PRESET=asan
 
+# Micro-benchmarks of the library, then whole GL programs beside Mesa llvmpipe and softpipe.
 bench: build
-	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2 || true; done
+	@for b in $(BUILD)/bench/*; do if [ -x "$$b" ]; then "$$b" --benchmark_min_time=0.2 || exit 1; fi; done
+	@bench/gl/run.sh $(BUILD)
 
 format:
 	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h' '*.c' | grep -v '/generated/' | xargs -r clang-format -i

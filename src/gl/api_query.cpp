@@ -229,8 +229,12 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_RED_BITS:
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
-    case GL_ALPHA_BITS:
-        return out.integer(0, 8), true;
+    case GL_ALPHA_BITS: {
+        // The bits of the colour buffer's format (OSMesa: 8, 16, 32 float or 5/6/5).
+        const auto& info = pixel_format_info(ctx.color_format);
+        return out.integer(0, info.channels[static_cast<std::size_t>(pname - GL_RED_BITS)].bits),
+               true;
+    }
     case GL_DEPTH_BITS:
         return out.integer(0, ctx.depth_bits), true;
     case GL_STENCIL_BITS:

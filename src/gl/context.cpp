@@ -68,6 +68,11 @@ void Context::apply_color_material() {
     lighting_dirty_ = true;
 }
 
+bool Context::clamps_fragment_color() const {
+    if (clamp_fragment_color != GL_FIXED_ONLY) return clamp_fragment_color != GL_FALSE;
+    return !framebuffer_ || framebuffer_->format_info().type != ChannelType::Float;
+}
+
 const RenderState& Context::render_state() {
     if (lighting_dirty_) {
         state.lighting.prepared = prepare_lighting(lighting);
@@ -75,6 +80,7 @@ const RenderState& Context::render_state() {
     }
     draw_state_ = state;
     if (!has_depth_buffer()) draw_state_.depth.test_enabled = false;
+    draw_state_.fragment.clamp_fragment_color = clamps_fragment_color();
     // Spec 3.8.15: each unit samples its highest-priority enabled target (cube map, then 2D,
     // then 1D); an incomplete texture disables the unit.
     for (std::size_t u = 0; u < texture_units.size(); ++u) {
@@ -95,9 +101,11 @@ const RenderState& Context::render_state() {
 }
 
 void Context::bind_drawable(int width, int height) {
-    if (!framebuffer_ || framebuffer_->width() != width || framebuffer_->height() != height) {
+    if (!framebuffer_ || framebuffer_->width() != width || framebuffer_->height() != height ||
+        framebuffer_->config().color != color_format) {
         FramebufferConfig config;
         config.width = width, config.height = height;
+        config.color = color_format;
         config.depth_bits = depth_bits, config.stencil_bits = stencil_bits;
         config.accum_bits = accum_bits;
         framebuffer_ = std::make_unique<Framebuffer>(config);

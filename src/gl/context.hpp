@@ -143,6 +143,12 @@ class Context {
     /// The ancillary buffers the drawable has (OSMesa depth/stencil/accum bits), set before the
     /// first bind_drawable: depth 0, 16 or 24; stencil 0 or 8; accumulation 0 or 16.
     int depth_bits = 24, stencil_bits = 0, accum_bits = 0;
+    /// The colour buffer's format (OSMesa picks it from the client buffer's type: RGBA8,
+    /// RGBA16, RGBA32F or RGB565); a change takes effect at the next bind_drawable.
+    PixelFormat color_format = PixelFormat::Rgba8;
+    /// The effective fragment colour clamp (ARB_color_buffer_float: FIXED_ONLY clamps unless the
+    /// colour buffer is floating point).
+    bool clamps_fragment_color() const;
     Framebuffer* framebuffer() { return framebuffer_.get(); }
     Renderer& renderer() { return renderer_; }
 

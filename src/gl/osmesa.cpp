@@ -58,6 +58,43 @@ void channel_order(GLenum format, int order[4]) {
     std::memcpy(order, o, sizeof(int) * 4);
 }
 
+/// The colour buffer Candela renders into for a client buffer type, as Mesa's OSMesa does:
+/// 8-bit, 16-bit unorm and 32-bit float RGBA, or 5/6/5.
+candela::PixelFormat render_format(GLenum format, GLenum type) {
+    using candela::PixelFormat;
+    if (format == OSMESA_RGB_565) return PixelFormat::Rgb565;
+    return type == GL_UNSIGNED_SHORT ? PixelFormat::Rgba16
+           : type == GL_FLOAT        ? PixelFormat::Rgba32F
+                                     : PixelFormat::Rgba8;
+}
+
+/// Writes one pixel's channels into the client buffer in the client's type. Float buffers get
+/// the stored values as they are (beyond [0, 1] when fragment clamping is off).
+void put_channels(const osmesa_context& c, const candela::Rgba& p, unsigned char* dst,
+                  const int order[4]) {
+    const float v[4] = {p.r, p.g, p.b, p.a};
+    const auto unorm = [](float f, double max) {
+        return static_cast<unsigned>(candela::clamp01(f) * max + 0.5); // the unorm rule
+    };
+    if (c.format == OSMESA_RGB_565) {
+        const auto packed = static_cast<std::uint16_t>((unorm(v[0], 31) << 11) |
+                                                       (unorm(v[1], 63) << 5) | unorm(v[2], 31));
+        std::memcpy(dst, &packed, 2);
+        return;
+    }
+    for (int k = 0; k < channels(c.format); ++k) {
+        const float f = v[order[k]];
+        if (c.type == GL_UNSIGNED_SHORT) {
+            const auto s = static_cast<std::uint16_t>(unorm(f, 65535));
+            std::memcpy(dst + 2 * k, &s, 2);
+        } else if (c.type == GL_FLOAT) {
+            std::memcpy(dst + 4 * k, &f, 4);
+        } else {
+            dst[k] = static_cast<unsigned char>(unorm(f, 255));
+        }
+    }
+}
+
 /// Writes the framebuffer into the client buffer (glFinish/glFlush).
 void deliver(const osmesa_context& c, const Framebuffer& fb) {
     if (!c.buffer) return;
@@ -69,38 +106,20 @@ void deliver(const osmesa_context& c, const Framebuffer& fb) {
         c.format == OSMESA_RGB_565 ? 2 : static_cast<std::size_t>(n) * bytes_per_channel(c.type);
     int order[4];
     channel_order(c.format, order);
+    const bool bytes_direct = fb.config().color == candela::PixelFormat::Rgba8;
     auto* base = static_cast<unsigned char*>(c.buffer);
     for (int y = 0; y < h; ++y) {
         const int client_row = c.y_up ? y : c.height - 1 - y;
         unsigned char* row = base + static_cast<std::size_t>(client_row) * row_pixels * pixel_bytes;
-        const Rgba8* src = fb.color_row(y);
         for (int x = 0; x < w; ++x) {
-            const Rgba8 p = src[x];
-            const std::uint8_t v[4] = {p.r, p.g, p.b, p.a};
             unsigned char* dst = row + static_cast<std::size_t>(x) * pixel_bytes;
-            if (c.format == OSMESA_RGB_565) {
-                // Round to nearest 5/6/5 bits (the float rule applied to the 8-bit value).
-                const auto q = [](std::uint8_t c8, int bits) {
-                    const unsigned max = (1u << bits) - 1u;
-                    return (c8 * max + 127u) / 255u;
-                };
-                const auto packed =
-                    static_cast<std::uint16_t>((q(p.r, 5) << 11) | (q(p.g, 6) << 5) | q(p.b, 5));
-                std::memcpy(dst, &packed, 2);
+            if (bytes_direct && c.type == GL_UNSIGNED_BYTE) {
+                const Rgba8 p = fb.color_row(y)[x];
+                const std::uint8_t v[4] = {p.r, p.g, p.b, p.a};
+                for (int k = 0; k < n; ++k) dst[k] = v[order[k]];
                 continue;
             }
-            for (int k = 0; k < n; ++k) {
-                const std::uint8_t c8 = v[order[k]];
-                if (c.type == GL_UNSIGNED_BYTE) {
-                    dst[k] = c8;
-                } else if (c.type == GL_UNSIGNED_SHORT) {
-                    const auto s = static_cast<std::uint16_t>(c8 * 257u); // exact k/255 -> k'/65535
-                    std::memcpy(dst + 2 * k, &s, 2);
-                } else {
-                    const float f = c8 / 255.0f;
-                    std::memcpy(dst + 4 * k, &f, 4);
-                }
-            }
+            put_channels(c, fb.read_color(x, y), dst, order);
         }
     }
 }
@@ -194,6 +213,7 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum typ
         h > Framebuffer::kMaxDimension || !valid_type(c->format, type))
         return GL_FALSE;
     try {
+        c->gl.color_format = render_format(c->format, type);
         c->gl.bind_drawable(w, h);
     } catch (const std::exception&) {
         return GL_FALSE;
@@ -286,6 +306,13 @@ GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* w, GLint* h, G
     if (format) *format = static_cast<GLint>(c->format);
     if (buffer) *buffer = c->buffer;
     return GL_TRUE;
+}
+
+void GLAPIENTRY OSMesaColorClamp(GLboolean enable) {
+    // As Mesa: the fragment colour clamp of the current context, TRUE or FIXED_ONLY (float
+    // buffers then keep values beyond [0, 1]).
+    OSMesaContext c = g_current_osmesa;
+    if (c) c->gl.clamp_fragment_color = enable ? GL_TRUE : GL_FIXED_ONLY;
 }
 
 OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* name) {

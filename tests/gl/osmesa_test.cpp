@@ -88,8 +88,63 @@ TEST(OsMesa, Rgb565AndFloatBuffers) {
     std::vector<float> bf(4 * 4 * 4, -1.0f);
     ASSERT_TRUE(OSMesaMakeCurrent(f, bf.data(), GL_FLOAT, 4, 4));
     clear_two_colors(1.0f, 0.0f, 0.2f, 0.6f, 4, 4);
-    EXPECT_FLOAT_EQ(bf[2], 51.0f / 255.0f);
+    EXPECT_FLOAT_EQ(bf[2], 0.2f); // a float colour buffer: no 8-bit step in between
+    GLint red_bits = 0;
+    glGetIntegerv(GL_RED_BITS, &red_bits);
+    EXPECT_EQ(red_bits, 32);
     OSMesaDestroyContext(f);
+}
+
+/// Draws a full-window quad of colour (r, g, b, a) with additive blending over a clear colour
+/// (0.75, 0.5, 0.25, 1): sums beyond 1 survive only in an unclamped float buffer.
+void add_over_clear(float r, float g, float b, float a) {
+    glDisable(GL_DITHER);
+    glClearColor(0.75f, 0.5f, 0.25f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glColor4f(r, g, b, a);
+    glRectf(-1, -1, 1, 1);
+    glFinish();
+}
+
+TEST(OsMesa, FloatBufferKeepsValuesBeyondOneUntilColorClampIsOn) {
+    OSMesaContext f = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    std::vector<float> bf(4 * 4 * 4, -1.0f);
+    ASSERT_TRUE(OSMesaMakeCurrent(f, bf.data(), GL_FLOAT, 4, 4));
+    add_over_clear(0.5f, 0.75f, 0.125f, 0.5f);
+    EXPECT_FLOAT_EQ(bf[0], 1.25f); // FIXED_ONLY: a float buffer is not clamped
+    EXPECT_FLOAT_EQ(bf[1], 1.25f);
+    EXPECT_FLOAT_EQ(bf[2], 0.375f);
+    EXPECT_FLOAT_EQ(bf[3], 1.5f);
+    OSMesaColorClamp(GL_TRUE); // Mesa: CLAMP_FRAGMENT_COLOR = TRUE
+    GLint clamp = 0;
+    glGetIntegerv(GL_CLAMP_FRAGMENT_COLOR, &clamp);
+    EXPECT_EQ(clamp, GL_TRUE);
+    add_over_clear(0.5f, 0.75f, 0.125f, 0.5f);
+    EXPECT_FLOAT_EQ(bf[0], 1.0f);
+    EXPECT_FLOAT_EQ(bf[2], 0.375f);
+    OSMesaColorClamp(GL_FALSE); // back to FIXED_ONLY
+    glGetIntegerv(GL_CLAMP_FRAGMENT_COLOR, &clamp);
+    EXPECT_EQ(clamp, GL_FIXED_ONLY);
+    OSMesaDestroyContext(f);
+}
+
+TEST(OsMesa, ShortBufferRendersAtSixteenBits) {
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_BGRA, 0, 0, 0, nullptr);
+    std::vector<std::uint16_t> b(4 * 4 * 4, 0);
+    ASSERT_TRUE(OSMesaMakeCurrent(c, b.data(), GL_UNSIGNED_SHORT, 4, 4));
+    // 0.3 has no 8-bit code; at 16 bits 0.3f (0.30000001) * 65535 = 19660.5008 -> 19661.
+    clear_two_colors(0.3f, 0.0f, 0.9f, 1.0f, 4, 4);
+    EXPECT_EQ(b[0], 58981); // blue first (BGRA): 0.9f is 0.89999998, * 65535 = 58981.4985
+    EXPECT_EQ(b[2], 19661);
+    GLint green_bits = 0;
+    glGetIntegerv(GL_GREEN_BITS, &green_bits);
+    EXPECT_EQ(green_bits, 16);
+    // In an unorm buffer the sum is clamped whatever the clamp setting.
+    add_over_clear(0.5f, 0.75f, 0.125f, 0.5f);
+    EXPECT_EQ(b[2], 65535);
+    OSMesaDestroyContext(c);
 }
 
 TEST(OsMesa, AncillaryBuffersAsRequestedAndColorIndexRefused) {
