@@ -3,6 +3,7 @@
 #include "candela/dither.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 namespace candela {
@@ -152,12 +153,38 @@ const AccumBuffer& Framebuffer::accum_buffer() const {
 
 void Framebuffer::fill_color(const ViewportRect& r, Rgba c, ColorMask mask, bool dither) {
     if (mask.none() || r.width <= 0) return;
-    for (int y = r.y; y < r.y + r.height; ++y)
-        for (int x = r.x; x < r.x + r.width; ++x) {
-            Rgba v = dither ? dither_for_format(*info_, c, x, y) : c;
-            if (!mask.all()) v = apply_color_mask(mask, v, read_color(x, y));
-            store_color(x, y, v);
+    if (!mask.all()) {
+        for (int y = r.y; y < r.y + r.height; ++y)
+            for (int x = r.x; x < r.x + r.width; ++x) {
+                const Rgba v = dither ? dither_for_format(*info_, c, x, y) : c;
+                store_color(x, y, apply_color_mask(mask, v, read_color(x, y)));
+            }
+        return;
+    }
+    // The dithered clear colour depends only on (x mod 4, y mod 4): pack the 16 pixels once.
+    const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
+    std::vector<std::byte> pattern(16 * bpp);
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const Rgba v = dither ? dither_for_format(*info_, c, i, j) : c;
+            const std::span<std::byte> out(
+                pattern.data() + static_cast<std::size_t>(j * 4 + i) * bpp, bpp);
+            if (!rgba8_.empty()) {
+                const Rgba8 p = to_rgba8(v);
+                const std::uint8_t b[4] = {p.r, p.g, p.b, p.a};
+                std::memcpy(out.data(), b, 4);
+            } else {
+                pack(config_.color, v, out);
+            }
         }
+    std::byte* base = rgba8_.empty() ? bytes_.data() : reinterpret_cast<std::byte*>(rgba8_.data());
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        std::byte* row = base + static_cast<std::size_t>(y) * stride() * bpp;
+        const std::byte* pat = pattern.data() + static_cast<std::size_t>(y & 3) * 4 * bpp;
+        for (int x = r.x; x < r.x + r.width; ++x)
+            std::memcpy(row + static_cast<std::size_t>(x) * bpp,
+                        pat + static_cast<std::size_t>(x & 3) * bpp, bpp);
+    }
 }
 
 void Framebuffer::clear_color(Rgba c) {

@@ -150,6 +150,30 @@ TEST(FramebufferClear, DitheredClearStaysWithinOneLsb) {
     EXPECT_EQ(high, 8);
 }
 
+TEST(FramebufferClear, DitheredScissoredClearIsThePerPixelDither) {
+    // The clear packs the 4x4 pattern once; every pixel must equal dithering it on its own,
+    // also where the scissor box starts off the 4x4 grid.
+    for (PixelFormat f : {PixelFormat::Rgba8, PixelFormat::Rgb565, PixelFormat::Rgba4444}) {
+        Framebuffer fb(FramebufferConfig{9, 7, f});
+        fb.clear_color({0, 0, 0, 0});
+        ClearRequest q;
+        q.color = true;
+        q.dither = true;
+        q.color_value = {0.3f, 0.61f, 0.07f, 0.55f};
+        q.scissor = ViewportRect{3, 1, 5, 5};
+        fb.clear(q);
+        for (int y = 0; y < 7; ++y)
+            for (int x = 0; x < 9; ++x) {
+                const bool inside = x >= 3 && x < 8 && y >= 1 && y < 6;
+                Framebuffer one(FramebufferConfig{9, 7, f});
+                one.store_color(x, y,
+                                inside ? dither_for_format(fb.format_info(), q.color_value, x, y)
+                                       : Rgba{0, 0, 0, 0});
+                EXPECT_EQ(fb.read_color(x, y), one.read_color(x, y)) << x << "," << y;
+            }
+    }
+}
+
 } // namespace
 } // namespace candela
 
