@@ -134,6 +134,41 @@ TEST(TextureFilter, WrapIndexTable) {
     EXPECT_EQ(wrap_texel_index(4, 4, WrapMode::Clamp, true), 4);
 }
 
+TEST(TextureFilter, RepeatIndexEqualsTheFmodDefinition) {
+    // The integer fast path against the definition (fmod), across the switch to fmod at 9e15.
+    const double values[] = {0,
+                             1,
+                             -1,
+                             5,
+                             -5,
+                             255,
+                             -256,
+                             1e6 + 3,
+                             -1e6 - 7,
+                             4294967301.0,
+                             -4294967301.0,
+                             8.99e15,
+                             -8.99e15,
+                             9.1e15,
+                             -9.1e15,
+                             1e300,
+                             -1e300};
+    for (int size : {1, 3, 4, 7, 64, 1000}) {
+        for (double i : values) {
+            double m = std::fmod(i, size);
+            if (m < 0) m += size;
+            EXPECT_EQ(wrap_texel_index(i, size, WrapMode::Repeat, false), static_cast<int>(m))
+                << i << " mod " << size;
+            double m2 = std::fmod(i, 2.0 * size);
+            if (m2 < 0) m2 += 2.0 * size;
+            const int k = static_cast<int>(m2);
+            EXPECT_EQ(wrap_texel_index(i, size, WrapMode::MirroredRepeat, false),
+                      k < size ? k : 2 * size - 1 - k)
+                << i << " mirrored " << size;
+        }
+    }
+}
+
 TEST(TextureBorder, BorderColourTakesTheBaseFormat) {
     SamplerParams p;
     p.min_filter = MinFilter::Nearest;

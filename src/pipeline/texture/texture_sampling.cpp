@@ -13,18 +13,31 @@
 
 namespace candela {
 
+namespace {
+
+/// i mod period in [0, period) for an integer-valued i: integer arithmetic while i fits (the
+/// common case, much cheaper than fmod), fmod beyond.
+double positive_mod(double i, int period) {
+    if (std::fabs(i) < 9.0e15) {
+        const auto k = static_cast<long long>(i);
+        long long m = k % period;
+        if (m < 0) m += period;
+        return static_cast<double>(m);
+    }
+    double m = std::fmod(i, period);
+    if (m < 0) m += period;
+    return m;
+}
+
+} // namespace
+
 int wrap_texel_index(double i, int size, WrapMode mode, bool linear) {
     const double n = size;
     switch (mode) {
-    case WrapMode::Repeat: {
-        double m = std::fmod(i, n);
-        if (m < 0) m += n;
-        return static_cast<int>(m);
-    }
+    case WrapMode::Repeat:
+        return static_cast<int>(positive_mod(i, size));
     case WrapMode::MirroredRepeat: {
-        double m = std::fmod(i, 2 * n);
-        if (m < 0) m += 2 * n;
-        const int k = static_cast<int>(m);
+        const int k = static_cast<int>(positive_mod(i, 2 * size));
         return k < size ? k : 2 * size - 1 - k;
     }
     case WrapMode::ClampToEdge:
