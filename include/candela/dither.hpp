@@ -17,6 +17,18 @@ namespace candela {
 /// The classic 4x4 Bayer index matrix (row = y mod 4, column = x mod 4).
 inline constexpr int kBayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
 
+/// Candela's dithering is ordered and applies to channels narrower than this many bits. Spec
+/// 4.1.9 leaves the algorithm to the implementation; at 8 bits and more a 1-LSB dither is
+/// invisible, so those channels round to nearest as if DITHER were off (as Mesa's llvmpipe does),
+/// while few-bit buffers (5-6-5, 4-4-4-4, 5-5-5-1, the 2-bit alpha of RGB10_A2) get the dither
+/// that keeps their gradients from banding.
+inline constexpr int kDitherBelowBits = 8;
+
+/// Whether a unorm channel of `bits` bits is dithered while DITHER is enabled.
+constexpr bool dithers_channel(int bits) {
+    return bits > 0 && bits < kDitherBelowBits;
+}
+
 /// The dither threshold at window pixel (x, y): (bayer + 0.5) / 16; 0.5 when dithering is off.
 constexpr float dither_threshold(bool dither, int x, int y) {
     return dither ? (static_cast<float>(kBayer4[y & 3][x & 3]) + 0.5f) / 16.0f : 0.5f;
@@ -34,10 +46,13 @@ constexpr std::uint32_t quantize_unorm(float v, int bits, float threshold) {
     return k > max ? max : k;
 }
 
-/// A colour to integer components for a buffer with the given channel bits (0 = absent -> 0).
+/// A colour to integer components for a buffer with the given channel bits (0 = absent -> 0);
+/// with `dither`, the channels dithers_channel() selects are dithered.
 constexpr UColor quantize_rgba(Rgba c, ChannelBits bits, bool dither, int x, int y) {
     const float t = dither_threshold(dither, x, y);
-    auto q = [t](float v, int n) { return n <= 0 ? 0u : quantize_unorm(v, n, t); };
+    auto q = [t](float v, int n) {
+        return n <= 0 ? 0u : quantize_unorm(v, n, dithers_channel(n) ? t : 0.5f);
+    };
     return {q(c.r, bits.r), q(c.g, bits.g), q(c.b, bits.b), q(c.a, bits.a)};
 }
 

@@ -174,7 +174,8 @@ class Framebuffer {
 };
 
 /// The colour a unorm channel of `bits` bits stores for v with the ordered dither at (x, y)
-/// (dither.hpp), as the float code / (2^bits - 1); sRGB and float formats are returned unchanged.
+/// (dither.hpp), as the float code / (2^bits - 1), for the channels dithers_channel() selects;
+/// other channels, sRGB and float formats are returned unchanged.
 Rgba dither_for_format(const PixelFormatInfo& info, Rgba c, int x, int y);
 
 /// `r` intersected with the framebuffer [0, width) x [0, height); empty when they do not overlap.

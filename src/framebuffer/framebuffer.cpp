@@ -44,7 +44,7 @@ Rgba dither_for_format(const PixelFormatInfo& info, Rgba c, int x, int y) {
     float v[4] = {c.r, c.g, c.b, c.a};
     for (int i = 0; i < 4; ++i) {
         const int bits = info.channels[static_cast<std::size_t>(i)].bits;
-        if (bits <= 0 || bits > 16) continue;
+        if (!dithers_channel(bits)) continue;
         const std::uint32_t code = quantize_unorm(v[i], bits, t);
         v[i] = static_cast<float>(code) / static_cast<float>((1u << bits) - 1u);
     }

@@ -69,29 +69,21 @@ inline void color_sum(FragmentQuad& q) {
         for (int l = 0; l < 4; ++l) q.color[c][l] = clamp01(q.color[c][l] + q.secondary[c][l]);
 }
 
-/// Round to nearest unorm8 (2.14.9), or with DITHER the ordered dither of dither.hpp.
-template <bool Dither>
+/// Round to nearest unorm8 (2.14.9). DITHER changes nothing at 8 bits (dither.hpp:
+/// kDitherBelowBits), so the fast path has no dithered variant.
 inline void write_color(const FragmentQuad& q, Framebuffer& fb) {
+    static_assert(!dithers_channel(8), "the RGBA8 fast path assumes 8-bit channels round");
     for (int l = 0; l < 4; ++l) {
         if (!(q.mask & (1u << l))) continue;
         const int x = q.x + (l & 1), y = q.y + (l >> 1);
-        Rgba8& px = fb.color_row(y)[x];
-        if constexpr (Dither) {
-            const float t = dither_threshold(true, x, y);
-            px = {static_cast<std::uint8_t>(quantize_unorm(q.color[0][l], 8, t)),
-                  static_cast<std::uint8_t>(quantize_unorm(q.color[1][l], 8, t)),
-                  static_cast<std::uint8_t>(quantize_unorm(q.color[2][l], 8, t)),
-                  static_cast<std::uint8_t>(quantize_unorm(q.color[3][l], 8, t))};
-        } else {
-            px = {to_unorm8(q.color[0][l]), to_unorm8(q.color[1][l]), to_unorm8(q.color[2][l]),
-                  to_unorm8(q.color[3][l])};
-        }
+        fb.color_row(y)[x] = {to_unorm8(q.color[0][l]), to_unorm8(q.color[1][l]),
+                              to_unorm8(q.color[2][l]), to_unorm8(q.color[3][l])};
     }
 }
 
-/// The fast path: no fragment operation beyond the depth test and dithering, into RGBA8 with a
-/// 24-bit (or no) depth buffer. Early depth is right here because nothing later can discard.
-template <ShadeModel S, DepthMode D, CompareFunc F, bool ColorSum, bool Dither>
+/// The fast path: no fragment operation beyond the depth test, into RGBA8 with a 24-bit (or no)
+/// depth buffer. Early depth is right here because nothing later can discard.
+template <ShadeModel S, DepthMode D, CompareFunc F, bool ColorSum>
 void process_quad(FragmentQuad& q, const DrawContext& ctx) {
     Framebuffer& fb = *ctx.target;
     if constexpr (D != DepthMode::Off) {
@@ -103,7 +95,7 @@ void process_quad(FragmentQuad& q, const DrawContext& ctx) {
     else
         shade_from_attributes<ColorSum>(q, ctx);
     if constexpr (ColorSum || S == ShadeModel::Phong) color_sum(q); // Phong implies lighting
-    write_color<Dither>(q, fb);
+    write_color(q, fb);
 }
 
 } // namespace candela::pipeline

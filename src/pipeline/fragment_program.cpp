@@ -6,6 +6,7 @@
 #include "candela/texture_sampling.hpp"
 #include "fragment_pipeline.hpp"
 
+#include <algorithm>
 #include <span>
 #include <string>
 
@@ -241,12 +242,13 @@ void store_generic(FragmentQuad& q, const DrawContext& ctx) {
         const Rgba dst = need_dst ? unpack(info.format, bytes) : Rgba{};
         if constexpr (M == StoreMode::BlendFloat) c = blend(p.blend, c, dst, p.blend_clamp);
         if constexpr (M == StoreMode::Logic) {
-            const float t = dither_threshold(p.dither, x, y);
+            const float dithered = dither_threshold(p.dither, x, y);
             float v[4] = {c.r, c.g, c.b, c.a};
             const float d[4] = {dst.r, dst.g, dst.b, dst.a};
             for (int i = 0; i < 4; ++i) {
                 const int bits = info.channels[static_cast<std::size_t>(i)].bits;
                 if (bits <= 0) continue;
+                const float t = dithers_channel(bits) ? dithered : 0.5f;
                 const std::uint32_t code = logic_op_bits(p.logic_op, logic_code(info, i, v[i], t),
                                                          logic_code(info, i, d[i], 0.5f), bits);
                 v[i] = from_logic_code(info, i, code);
@@ -347,7 +349,11 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     p.channel_bits = {info.channels[0].bits, info.channels[1].bits, info.channels[2].bits,
                       info.channels[3].bits};
     p.mask = f.color_mask;
-    p.dither = f.dither;
+    // Dithering only matters for the few-bit channels (dither.hpp); an RGBA8 target then keeps
+    // the exact fixed-point blend.
+    p.dither = f.dither && info.type == ChannelType::Unorm && !info.srgb &&
+               std::any_of(info.channels.begin(), info.channels.end(),
+                           [](const ChannelLayout& c) { return dithers_channel(c.bits); });
 
     // The chain.
     const bool can_discard = f.alpha_test.enabled || p.stencil_on;
@@ -370,7 +376,7 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
                 push(p, &store_rgba8<StoreMode::Logic>);
             else if (!f.blend.enabled)
                 push(p, &store_rgba8<StoreMode::Replace>);
-            else if (options.fixed_point_blend && !f.dither)
+            else if (options.fixed_point_blend && !p.dither)
                 push(p, &store_rgba8<StoreMode::BlendFixed>);
             else
                 push(p, &store_rgba8<StoreMode::BlendFloat>);

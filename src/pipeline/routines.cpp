@@ -10,44 +10,40 @@ namespace candela::pipeline {
 namespace {
 
 template <ShadeModel S, DepthMode D, CompareFunc F, bool Sum>
-Routines make(bool dither) {
-    if (dither) {
-        constexpr QuadFn p = &process_quad<S, D, F, Sum, true>;
-        return {&raster_triangle<p>, &raster_line, &raster_point, p};
-    }
-    constexpr QuadFn p = &process_quad<S, D, F, Sum, false>;
+Routines make() {
+    constexpr QuadFn p = &process_quad<S, D, F, Sum>;
     return {&raster_triangle<p>, &raster_line, &raster_point, p};
 }
 
 template <ShadeModel S, DepthMode D, bool Sum>
-Routines by_func(const StateKey& key, CompareFunc f) {
+Routines by_func(CompareFunc f) {
     switch (f) {
     case CompareFunc::Never:
-        return make<S, D, CompareFunc::Never, Sum>(key.dither);
+        return make<S, D, CompareFunc::Never, Sum>();
     case CompareFunc::Less:
-        return make<S, D, CompareFunc::Less, Sum>(key.dither);
+        return make<S, D, CompareFunc::Less, Sum>();
     case CompareFunc::Equal:
-        return make<S, D, CompareFunc::Equal, Sum>(key.dither);
+        return make<S, D, CompareFunc::Equal, Sum>();
     case CompareFunc::LessEqual:
-        return make<S, D, CompareFunc::LessEqual, Sum>(key.dither);
+        return make<S, D, CompareFunc::LessEqual, Sum>();
     case CompareFunc::Greater:
-        return make<S, D, CompareFunc::Greater, Sum>(key.dither);
+        return make<S, D, CompareFunc::Greater, Sum>();
     case CompareFunc::NotEqual:
-        return make<S, D, CompareFunc::NotEqual, Sum>(key.dither);
+        return make<S, D, CompareFunc::NotEqual, Sum>();
     case CompareFunc::GreaterEqual:
-        return make<S, D, CompareFunc::GreaterEqual, Sum>(key.dither);
+        return make<S, D, CompareFunc::GreaterEqual, Sum>();
     case CompareFunc::Always:
-        return make<S, D, CompareFunc::Always, Sum>(key.dither);
+        return make<S, D, CompareFunc::Always, Sum>();
     }
-    return make<S, D, CompareFunc::Always, Sum>(key.dither);
+    return make<S, D, CompareFunc::Always, Sum>();
 }
 
 template <ShadeModel S, bool Sum>
 Routines by_depth(const StateKey& key) {
-    if (!key.depth_test) return make<S, DepthMode::Off, CompareFunc::Always, Sum>(key.dither);
+    if (!key.depth_test) return make<S, DepthMode::Off, CompareFunc::Always, Sum>();
     const auto f = static_cast<CompareFunc>(key.depth_func);
-    return key.depth_write ? by_func<S, DepthMode::TestAndWrite, Sum>(key, f)
-                           : by_func<S, DepthMode::TestOnly, Sum>(key, f);
+    return key.depth_write ? by_func<S, DepthMode::TestAndWrite, Sum>(f)
+                           : by_func<S, DepthMode::TestOnly, Sum>(f);
 }
 
 template <ShadeModel S>

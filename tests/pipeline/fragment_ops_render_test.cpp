@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace candela {
@@ -232,25 +233,47 @@ TEST(ColorMaskRender, MaskedChannelsKeepTheStoredValue) {
 }
 
 TEST(DitherRender, OrderedDitherAveragesToTheValueWithinOneLsb) {
-    const float v = 100.375f / 255;
-    for (bool fast : {true, false}) { // fast path, and the chain (via a colour mask of all)
+    // Five-bit red: 10.375 / 31 lies between codes 10 and 11; the 4x4 ordered dither rounds
+    // 16 * 0.375 = 6 of 16 pixels up (threshold (bayer + 0.5) / 16).
+    const float v = 10.375f / 31;
+    for (bool chain : {false, true}) { // the plain store, and the chain (via alpha test ALWAYS)
         Renderer r(RendererOptions{1});
         RenderState s = window_state(8, 8);
         s.fragment.dither = true;
-        if (!fast) s.fragment.alpha_test.enabled = true; // ALWAYS: only selects the chain
-        Framebuffer fb(8, 8);
-        quad(r, s, fb, 0, 0, 8, 8, {v, v, v, 1});
+        if (chain) s.fragment.alpha_test.enabled = true;
+        Framebuffer fb(FramebufferConfig{8, 8, PixelFormat::Rgb565});
+        quad(r, s, fb, 0, 0, 8, 8, {v, 0.5f, 0.5f, 1});
         int sum = 0;
         for (int y = 0; y < 4; ++y)
             for (int x = 0; x < 4; ++x) {
-                const int g = fb.pixel(x, y).g;
-                EXPECT_TRUE(g == 100 || g == 101) << g;
-                sum += g;
+                const int red = static_cast<int>(std::lround(fb.read_color(x, y).r * 31));
+                EXPECT_TRUE(red == 10 || red == 11) << red;
+                sum += red;
             }
-        EXPECT_EQ(sum, 100 * 16 + 6) << "16 * 0.375 = 6 pixels round up"; // (bayer+0.5)/16
+        EXPECT_EQ(sum, 10 * 16 + 6);
         s.fragment.dither = false;
+        quad(r, s, fb, 0, 0, 8, 8, {v, 0.5f, 0.5f, 1});
+        EXPECT_EQ(std::lround(fb.read_color(3, 3).r * 31), 10);
+    }
+}
+
+TEST(DitherRender, EightBitChannelsRoundToNearestWithDitherOn) {
+    // Candela dithers only channels narrower than 8 bits (dither.hpp): RGBA8 stores the nearest
+    // code whatever DITHER says, on the plain and the blended path.
+    const float v = 100.375f / 255;
+    for (bool blend : {false, true}) {
+        Renderer r(RendererOptions{1});
+        RenderState s = window_state(8, 8);
+        s.fragment.dither = true;
+        if (blend) {
+            s.fragment.blend.enabled = true;
+            s.fragment.blend.set_func(BlendFactor::One, BlendFactor::Zero, BlendFactor::One,
+                                      BlendFactor::Zero);
+        }
+        Framebuffer fb(8, 8);
         quad(r, s, fb, 0, 0, 8, 8, {v, v, v, 1});
-        EXPECT_EQ(fb.pixel(3, 3).g, 100);
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x) EXPECT_EQ(fb.pixel(x, y).g, 100) << x << "," << y;
     }
 }
 
