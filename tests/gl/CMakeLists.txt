@@ -16,3 +16,16 @@ add_test(NAME gl_install_and_consume
                  "-DSANITIZE_FLAGS=$<$<BOOL:${CANDELA_SANITIZE}>:-fsanitize=address,undefined>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(gl_install_and_consume PROPERTIES LABELS gl TIMEOUT 300)
+
+# PyOpenGL loads libOSMesa by name: with Candela's lib directory first it gets Candela. Not in
+# sanitized builds: the Python interpreter is not built with ASan, so an ASan library cannot be
+# loaded into it.
+# Debian's python3-opengl (scripts/install-deps) belongs to Debian's interpreter, /usr/bin/python3,
+# which need not be the first python3 on PATH.
+find_program(CANDELA_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+if(NOT CANDELA_SANITIZE)
+  add_test(NAME gl_pyopengl_osmesa_by_name
+           COMMAND ${CANDELA_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl/osmesa_by_name.py)
+  set_tests_properties(gl_pyopengl_osmesa_by_name PROPERTIES LABELS gl ENVIRONMENT
+    "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=$<TARGET_FILE_DIR:candela-gl>")
+endif()
