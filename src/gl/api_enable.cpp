@@ -1,6 +1,7 @@
 // glEnable, glDisable, glIsEnabled (spec 2.x, Table 6.x): each capability maps to one flag of the
 // RenderState or the lighting parameters. A capability Candela does not implement yet is
 // INVALID_ENUM, so a program never believes it is on (docs/status.md lists them).
+#include "gl/api_eval.hpp"
 #include "gl/context.hpp"
 
 #include <GL/gl.h>
@@ -47,7 +48,7 @@ bool* flag_for(Context& ctx, GLenum cap) {
     const auto unit = static_cast<std::size_t>(ctx.active_texture);
     if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
         return &s.texture_units[unit].gen[cap - GL_TEXTURE_GEN_S].enabled;
-    return nullptr;
+    return eval_enable_flag(ctx, cap); // MAP1_x, MAP2_x, AUTO_NORMAL (api_eval.cpp)
 }
 
 /// Sets `cap`; false if the capability is unknown (the caller records INVALID_ENUM).

@@ -26,6 +26,7 @@ bool push_attrib(Context& ctx, GLbitfield mask) {
         for (std::size_t t = 0; t < 3; ++t)
             s.texture_bindings[u][t] = ctx.texture_units[u].bound[t];
     }
+    s.eval = ctx.eval.attrib;
     ctx.attrib_stack.push_back(std::move(s));
     return true;
 }
@@ -108,7 +109,12 @@ bool pop_attrib(Context& ctx) {
         restore_enables(st, s.state, ctx.lighting, s.lighting);
         restore_texture_enables();
         ctx.lighting_changed();
+        // The evaluator enables are ENABLE_BIT state too.
+        ctx.eval.attrib.map1_enabled = s.eval.map1_enabled;
+        ctx.eval.attrib.map2_enabled = s.eval.map2_enabled;
+        ctx.eval.attrib.auto_normal = s.eval.auto_normal;
     }
+    if (m & GL_EVAL_BIT) ctx.eval.attrib = s.eval;
     if (m & GL_COLOR_BUFFER_BIT) {
         const FragmentState& f = s.state.fragment;
         st.fragment.alpha_test = f.alpha_test;

@@ -10,6 +10,7 @@
 #include "gl/attrib_stack.hpp"
 #include "gl/client_arrays.hpp"
 #include "gl/display_lists.hpp"
+#include "gl/evaluators.hpp"
 #include "gl/immediate.hpp"
 #include "gl/matrix_stack.hpp"
 #include "gl/pixel_store.hpp"
@@ -122,6 +123,8 @@ class Context {
            clamp_read_color = GL_FIXED_ONLY; // ARB_color_buffer_float
     GLenum color_material_face = GL_FRONT_AND_BACK;
     GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+    // --- evaluators (spec 5.1) -----------------------------------------------------------
+    Evaluators eval; // glMap1/glMap2 maps, glMapGrid grids, MAP*/AUTO_NORMAL enables
 
     /// The stack glMatrixMode selects.
     MatrixStack& current_stack();

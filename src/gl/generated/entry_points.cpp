@@ -2,6 +2,7 @@
 // Every GL entry point that differs from its family only in suffix, forwarding to one canonical
 // function in gl/api.hpp with the argument conversions of spec Table 2.9.
 #include "gl/api.hpp"
+#include "gl/api_eval.hpp"
 #include "gl/conversions.hpp"
 
 using namespace candela::gl;
@@ -272,9 +273,28 @@ void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pnam
 void GLAPIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params) { api::get_tex_gen(coord, pname, Out(params)); }
 void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *params) { api::get_tex_gen(coord, pname, Out(params)); }
 void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params) { api::get_tex_gen(coord, pname, Out(params)); }
+void GLAPIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v) { api::get_map(target, query, Out(v)); }
+void GLAPIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v) { api::get_map(target, query, Out(v)); }
+void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v) { api::get_map(target, query, Out(v)); }
 void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean *data) { api::get(pname, Out(data)); }
 void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *data) { api::get(pname, Out(data)); }
 void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *data) { api::get(pname, Out(data)); }
 void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *data) { api::get(pname, Out(data)); }
+void GLAPIENTRY glEvalCoord1f(GLfloat u) { api::eval_coord1(u); }
+void GLAPIENTRY glEvalCoord1fv(const GLfloat *u) { api::eval_coord1(u[0]); }
+void GLAPIENTRY glEvalCoord1d(GLdouble u) { api::eval_coord1(u); }
+void GLAPIENTRY glEvalCoord1dv(const GLdouble *u) { api::eval_coord1(u[0]); }
+void GLAPIENTRY glEvalCoord2f(GLfloat u, GLfloat v) { api::eval_coord2(u, v); }
+void GLAPIENTRY glEvalCoord2fv(const GLfloat *u) { api::eval_coord2(u[0], u[1]); }
+void GLAPIENTRY glEvalCoord2d(GLdouble u, GLdouble v) { api::eval_coord2(u, v); }
+void GLAPIENTRY glEvalCoord2dv(const GLdouble *u) { api::eval_coord2(u[0], u[1]); }
+void GLAPIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) { api::map_grid1(un, u1, u2); }
+void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2) { api::map_grid1(un, u1, u2); }
+void GLAPIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) { api::map_grid2(un, u1, u2, vn, v1, v2); }
+void GLAPIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2) { api::map_grid2(un, u1, u2, vn, v1, v2); }
+void GLAPIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points) { api::map1(target, u1, u2, stride, order, points); }
+void GLAPIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points) { api::map1(target, u1, u2, stride, order, points); }
+void GLAPIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points) { api::map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points); }
+void GLAPIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride, GLint vorder, const GLdouble *points) { api::map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points); }
 
 } // extern "C"
