@@ -4,6 +4,7 @@
 // scratch memory; it holds no other state, so the same draws give the same image whatever the
 // thread count.
 
+#include "candela/feedback.hpp"
 #include "candela/framebuffer.hpp"
 #include "candela/render_state.hpp"
 #include "candela/vertex_stream.hpp"
@@ -39,6 +40,12 @@ class Renderer {
     /// Draw `stream` as `type` primitives. Throws DrawError (and draws nothing) on invalid input.
     void draw(const RenderState& state, PrimitiveType type, const VertexStream& stream,
               Framebuffer& target);
+
+    /// Feedback and selection (feedback.hpp): runs `stream` through the vertex stage, assembly,
+    /// clipping and culling as draw() would for a `width` x `height` drawable, and appends the
+    /// surviving primitives to `out` instead of rasterizing. Throws DrawError like draw().
+    void feedback(const RenderState& state, PrimitiveType type, const VertexStream& stream,
+                  int width, int height, FeedbackOutput& out);
 
   private:
     struct Impl;

@@ -415,6 +415,7 @@ void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const void* p
 void GLAPIENTRY glGetPointerv(GLenum pname, void** params) {
     Context* ctx = outside_begin_end();
     if (!ctx || !params) return;
+    if (feedback_select_pointer(*ctx, pname, params)) return; // feedback_select.cpp
     const GLenum array = pname == GL_VERTEX_ARRAY_POINTER            ? GL_VERTEX_ARRAY
                          : pname == GL_NORMAL_ARRAY_POINTER          ? GL_NORMAL_ARRAY
                          : pname == GL_COLOR_ARRAY_POINTER           ? GL_COLOR_ARRAY

@@ -141,7 +141,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~kAll) return ctx->record_error(GL_INVALID_VALUE);
     Framebuffer* fb = ctx->framebuffer();
-    if (!fb) return;
+    if (!fb || ctx->render_mode.mode != GL_RENDER) return; // SELECT/FEEDBACK: nothing drawn
     // Buffers the drawable lacks are skipped: clearing them has no effect (spec 4.2.3).
     ClearRequest r;
     r.color = (mask & GL_COLOR_BUFFER_BIT) != 0;
@@ -196,6 +196,7 @@ void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
     }
     Framebuffer* fb = ctx->framebuffer();
     if (!fb || !fb->has_accum()) return ctx->record_error(GL_INVALID_OPERATION);
+    if (ctx->render_mode.mode != GL_RENDER) return; // SELECT/FEEDBACK: nothing drawn (as Mesa)
     std::optional<ViewportRect> scissor;
     if (ctx->state.scissor.enabled) scissor = ctx->state.scissor.rect;
     try {

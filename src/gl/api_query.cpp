@@ -400,7 +400,8 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     }
     (void)fb;
     if (query_fragment(ctx, pname, out)) return true;
-    if (query_evaluators(ctx, pname, out)) return true; // api_eval.cpp
+    if (query_evaluators(ctx, pname, out)) return true;      // api_eval.cpp
+    if (query_feedback_select(ctx, pname, out)) return true; // feedback_select.cpp
     if (const int slot = hint_slot(pname); slot >= 0)
         return out.integer(0, ctx.hints[static_cast<std::size_t>(slot)]), true;
     if (const auto enabled = is_enabled(ctx, pname)) return out.boolean(0, *enabled), true;

@@ -111,6 +111,11 @@ void Context::bind_drawable(int width, int height) {
 }
 
 void Context::draw(PrimitiveType type, const VertexStream& stream) {
+    // SELECT and FEEDBACK mode: hits or tokens, nothing drawn (feedback_select.cpp).
+    if (render_mode.mode != GL_RENDER) {
+        if (stream.draw_count() != 0) feedback_select_draw(*this, type, stream);
+        return;
+    }
     if (!framebuffer_ || stream.draw_count() == 0) return;
     // Nothing may unwind through the C API: failures become GL errors.
     try {

@@ -11,6 +11,7 @@
 #include "gl/client_arrays.hpp"
 #include "gl/display_lists.hpp"
 #include "gl/evaluators.hpp"
+#include "gl/feedback_select.hpp"
 #include "gl/immediate.hpp"
 #include "gl/matrix_stack.hpp"
 #include "gl/pixel_store.hpp"
@@ -125,6 +126,8 @@ class Context {
     GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
     // --- evaluators (spec 5.1) -----------------------------------------------------------
     Evaluators eval; // glMap1/glMap2 maps, glMapGrid grids, MAP*/AUTO_NORMAL enables
+    // --- feedback and selection (spec 5.2, 5.3) ------------------------------------------
+    RenderModeState render_mode; // glRenderMode, selection and feedback buffers, name stack
 
     /// The stack glMatrixMode selects.
     MatrixStack& current_stack();

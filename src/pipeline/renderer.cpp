@@ -132,6 +132,13 @@ StateKey draw_key(const RenderState& state, const Framebuffer& target) {
 
 } // namespace
 
+// For Renderer::feedback (feedback_stage.cpp): the same validation and viewport as draw().
+namespace pipeline {
+void validate_draw(const RenderState& state, const VertexStream& stream) {
+    validate(state, stream);
+}
+} // namespace pipeline
+
 void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexStream& stream,
                     Framebuffer& target) {
     validate(state, stream);
