@@ -66,6 +66,13 @@ void FeedbackStage::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoki
 
 void FeedbackStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
                              std::uint32_t provoking, unsigned edges) {
+    // The outline of each polygon starts a new stipple (3.5.2): the assembly's triangles are
+    // counted back into polygons (a quad is two triangles, GL_POLYGON one fan).
+    const std::size_t per_polygon =
+        type_ == PrimitiveType::Quads || type_ == PrimitiveType::QuadStrip ? 2
+        : type_ == PrimitiveType::Polygon                                  ? ~std::size_t{0}
+                                                                           : 1;
+    if (triangles_seen_++ % per_polygon == 0) reset_pending_ = true;
     poly_.count = 3;
     gather(a, poly_.v[0]);
     gather(b, poly_.v[1]);
@@ -114,7 +121,6 @@ void FeedbackStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
         break;
     }
     case PolygonMode::Line:
-        reset_pending_ = true; // the outline of each polygon starts a new stipple
         for (int i = 0; i < n; ++i) {
             if (!poly_.edge[static_cast<std::size_t>(i)]) continue;
             const std::size_t first = out_.vertices.size();

@@ -40,6 +40,7 @@ class FeedbackStage {
     ViewportTransform vp_;
     bool two_sided_, flat_;
     bool reset_pending_ = true; // the stipple counter is reset at Begin
+    std::size_t triangles_seen_ = 0;
     FeedbackOutput& out_;
     ClipPolygon poly_, scratch_;
     ClipVertex va_, vb2_, vp2_;

@@ -116,6 +116,28 @@ TEST_F(GlFeedback, LineStripsResetOnceAndIndependentLinesEveryTime) {
                    3});
 }
 
+TEST_F(GlFeedback, PolygonOutlinesResetOncePerPolygonAndHideInnerEdges) {
+    std::vector<GLfloat> buf(64, 0);
+    glFeedbackBuffer(64, GL_2D, buf.data());
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glRenderMode(GL_FEEDBACK);
+    glRectf(-0.5f, -0.5f, 0.0f, 0.25f); // a polygon: window (2, 1.5) .. (4, 3.75)
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    glBegin(GL_QUADS); // one point per corner: the split's diagonal adds none
+    glVertex2f(0.5f, 0.5f);
+    glVertex2f(0.75f, 0.5f);
+    glVertex2f(0.75f, 1.0f);
+    glVertex2f(0.5f, 1.0f);
+    glEnd();
+    // The fan's inner edge v0-v2 is hidden; one reset for the whole outline.
+    expect_values(buf, glRenderMode(GL_RENDER),
+                  {GL_LINE_RESET_TOKEN, 2, 1.5f, 4, 1.5f, GL_LINE_TOKEN, 4, 1.5f, 4, 3.75f,
+                   GL_LINE_TOKEN, 4, 3.75f, 2, 3.75f, GL_LINE_TOKEN, 2, 3.75f, 2, 1.5f,
+                   // the quad's triangles (v0,v1,v3), (v1,v2,v3): corners in that order
+                   GL_POINT_TOKEN, 6, 4.5f, GL_POINT_TOKEN, 6, 6, GL_POINT_TOKEN, 7, 4.5f,
+                   GL_POINT_TOKEN, 7, 6});
+}
+
 TEST_F(GlFeedback, FourDColorTextureReportsClipWLitColourAndTextureCoordinates) {
     std::vector<GLfloat> buf(32, 0);
     glFeedbackBuffer(32, GL_4D_COLOR_TEXTURE, buf.data());
