@@ -176,6 +176,46 @@ TEST_F(GlFeedback, FlatShadingReportsTheProvokingColourAndTwoSidedTheBackColour)
     glEnd();
     expect_values(buf, glRenderMode(GL_RENDER),
                   {GL_LINE_RESET_TOKEN, 4, 3, 0.5f, 0, 0, 1, 1, 6, 3, 0.5f, 0, 0, 1, 1});
+
+    // Two-sided lighting: a clockwise (back-facing) triangle reports the back material's colour.
+    glShadeModel(GL_SMOOTH);
+    const GLfloat zero[4] = {0, 0, 0, 1}, front[4] = {0.1f, 0.2f, 0.3f, 1},
+                  back[4] = {0.7f, 0.5f, 0.25f, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glMaterialfv(GL_FRONT, GL_EMISSION, front);
+    glMaterialfv(GL_BACK, GL_EMISSION, back);
+    glEnable(GL_LIGHTING);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0);
+    glVertex2f(0, 0.5f);
+    glVertex2f(0.5f, 0);
+    glEnd();
+    expect_values(buf, glRenderMode(GL_RENDER),
+                  {GL_POLYGON_TOKEN,
+                   3,
+                   4,
+                   3,
+                   0.5f,
+                   0.7f,
+                   0.5f,
+                   0.25f,
+                   1,
+                   4,
+                   4.5f,
+                   0.5f,
+                   0.7f,
+                   0.5f,
+                   0.25f,
+                   1,
+                   6,
+                   3,
+                   0.5f,
+                   0.7f,
+                   0.5f,
+                   0.25f,
+                   1});
 }
 
 TEST_F(GlFeedback, OverflowReturnsMinusOneAndFillsTheBuffer) {
