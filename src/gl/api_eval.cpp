@@ -282,9 +282,18 @@ void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
     Context* ctx = recorded_context([=] { glEvalMesh2(mode, i1, i2, j1, j2); });
     if (!ctx) return;
     switch (mode) {
-    case GL_FILL:
+    case GL_FILL: {
+        // Spec 5.1: a QUAD_STRIP per row. How a quad splits into triangles is the
+        // implementation's; for filled, smooth-shaded quads a TRIANGLE_STRIP of the same vertices
+        // is that quad strip split along the diagonal Mesa uses here, so the images match Mesa's.
+        // Flat shading (each quad takes its own provoking vertex's colour) and polygon modes
+        // other than FILL (quad outlines, no diagonals) keep the quad strip.
+        const RasterState& r = ctx->state.raster;
+        const bool as_triangles = r.shade_model != ShadeModel::Flat &&
+                                  r.front_mode == PolygonMode::Fill &&
+                                  r.back_mode == PolygonMode::Fill;
         for (GLint j = j1; j < j2; ++j) {
-            begin(*ctx, PrimitiveType::QuadStrip);
+            begin(*ctx, as_triangles ? PrimitiveType::TriangleStrip : PrimitiveType::QuadStrip);
             for (GLint i = i1; i <= i2; ++i) {
                 eval_point2(*ctx, i, j);
                 eval_point2(*ctx, i, j + 1);
@@ -292,6 +301,7 @@ void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
             end(*ctx);
         }
         break;
+    }
     case GL_LINE:
         for (GLint j = j1; j <= j2; ++j) {
             begin(*ctx, PrimitiveType::LineStrip);
