@@ -27,9 +27,10 @@ set(CANDELA_GL_EXAMPLES
     blend_alpha separate_specular accum_aa color_index gl_state_queries glu_scene)
 set_property(GLOBAL PROPERTY CANDELA_GL_EXAMPLES "${CANDELA_GL_EXAMPLES}")
 
-# Programs whose Candela flavour is not built yet (docs/status.md): color_index needs
-# colour-index mode, which Candela's OSMesa does not offer yet (and Mesa 22 has none either).
-set(CANDELA_GL_PENDING color_index)
+# Programs whose Candela flavour is not built yet (docs/status.md). color_index has one now;
+# Mesa 22 has no colour-index mode, so its test is against an expected image instead
+# (tests/gl/color_index, test color_index_expected).
+set(CANDELA_GL_PENDING)
 
 set(example_common_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/png_out.c
                            ${CMAKE_CURRENT_SOURCE_DIR}/common/gl_check.c

@@ -4,10 +4,12 @@
  *                glMaterialfv(GL_FRONT, GL_COLOR_INDEXES, {ambient, diffuse, specular}): a red ramp
  *                (16 .. 64 .. 79) and a teal ramp (80 .. 128 .. 143), both rising to white above
  *                the diffuse index for the highlight;
- *   bottom half: a row of lit spheres receding in depth under GL_LINEAR fog with
- *                glFogi(GL_FOG_INDEX, 144), whose ramp starts at the fog index (144 .. 196 .. 207),
- *                so fogging slides their indices toward 144, the fog colour; an unlit ground strip
- *                drawn with glIndexf, smoothly interpolated from 200 near to 176 far, fogged too;
+ *   bottom half: a row of lit spheres receding in depth under GL_LINEAR fog. Colour-index fog
+ *                adds to the index (spec 3.10: I = i + (1 - f) * FOG_INDEX), so the spheres are
+ *                lit within a short gold ramp (144 .. 152 .. 159) and glFogi(GL_FOG_INDEX, 32)
+ *                moves a fully fogged fragment 32 entries up, into the ramp 160 .. 191 that
+ *                fades from gold to the fog colour; an unlit ground strip drawn with glIndexf,
+ *                smoothly interpolated from 150 near to 146 far, fogged too;
  *   a few flat glIndexf triangles in the palette's fixed colours (1 .. 6).
  * Exits with status 77 ("skipped") when the OSMesa in use has no colour-index support: Mesa 22's
  * OSMesaCreateContextExt(OSMESA_COLOR_INDEX, ...) returns a context but OSMesaMakeCurrent refuses
@@ -53,9 +55,11 @@ static void make_palette(struct rgb palette[256]) {
     ramp(palette, 64, 79, (struct rgb){220, 40, 30}, white);
     ramp(palette, 80, 128, black, (struct rgb){30, 190, 170});
     ramp(palette, 128, 143, (struct rgb){30, 190, 170}, white);
-    const struct rgb fog = {170, 150, 190}, gold = {235, 180, 40};
-    ramp(palette, 144, 196, fog, gold);
-    ramp(palette, 196, 207, gold, white);
+    const struct rgb fog = {170, 150, 190}, gold = {235, 180, 40}, dark = {90, 60, 10};
+    ramp(palette, 144, 152, dark, gold);
+    ramp(palette, 152, 159, gold, white);
+    ramp(palette, 160, 191, gold, fog);
+    ramp(palette, 192, 207, fog, fog);
 }
 
 static void lit_sphere(GLUquadric* quadric, float x, float y, float z, float radius,
@@ -93,7 +97,7 @@ static void draw(void) {
     GLUquadric* quadric = gluNewQuadric();
     const float red_ramp[3] = {16.0f, 64.0f, 79.0f};
     const float teal_ramp[3] = {80.0f, 128.0f, 143.0f};
-    const float fog_ramp[3] = {144.0f, 196.0f, 207.0f};
+    const float fog_ramp[3] = {144.0f, 152.0f, 159.0f};
     glEnable(GL_LIGHTING);
     lit_sphere(quadric, -1.6f, 1.7f, -8.0f, 1.3f, red_ramp);
     lit_sphere(quadric, 1.7f, 1.5f, -9.0f, 1.4f, teal_ramp);
@@ -101,7 +105,7 @@ static void draw(void) {
     glFogi(GL_FOG_MODE, GL_LINEAR);
     glFogf(GL_FOG_START, 6.0f);
     glFogf(GL_FOG_END, 30.0f);
-    glFogi(GL_FOG_INDEX, 144);
+    glFogi(GL_FOG_INDEX, 32);
     glEnable(GL_FOG);
     for (int i = 0; i < 6; ++i)
         lit_sphere(quadric, -2.2f + 0.9f * (float)i, -1.3f, -7.0f - 4.0f * (float)i, 0.55f,
@@ -110,10 +114,10 @@ static void draw(void) {
     gluDeleteQuadric(quadric);
 
     glBegin(GL_QUADS);
-    glIndexf(200.0f);
+    glIndexf(150.0f);
     glVertex3f(-4.0f, -2.0f, -5.0f);
     glVertex3f(4.0f, -2.0f, -5.0f);
-    glIndexf(176.0f);
+    glIndexf(146.0f);
     glVertex3f(4.0f, -2.0f, -32.0f);
     glVertex3f(-4.0f, -2.0f, -32.0f);
     glEnd();

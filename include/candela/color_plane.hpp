@@ -57,6 +57,9 @@ class IndexPlane {
     void store(int x, int y, float index, std::uint32_t write_mask = 0xffffffffu);
     std::uint32_t load(int x, int y) const;
     void clear(std::uint32_t index, std::uint32_t write_mask = 0xffffffffu);
+    /// Stores already integer index bits (the low `bits` bits of `value`) through the write mask:
+    /// for the fragment stage, which dithers and applies the logic op before the write.
+    void write(int x, int y, std::uint32_t value, std::uint32_t write_mask = 0xffffffffu);
 
   private:
     std::size_t offset(int x, int y) const;

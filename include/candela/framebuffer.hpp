@@ -7,12 +7,14 @@
 
 #include "candela/accum_buffer.hpp"
 #include "candela/color.hpp"
+#include "candela/color_plane.hpp"
 #include "candela/fixed/unorm.hpp"
 #include "candela/image_io.hpp"
 #include "candela/pixel_format.hpp"
 #include "candela/viewport_rect.hpp"
 #include "candela/write_mask.hpp"
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -41,12 +43,19 @@ constexpr Rgba8 to_rgba8(Rgba c) {
 /// through float first could move d by one code.
 inline constexpr int kDepthBits = 24;
 inline constexpr std::uint32_t kDepthMax = (1u << kDepthBits) - 1u;
+/// DEPTH32F (depth_bits 32) stores the binary32 bits of clamp(z) (depth_format.hpp): the bits of
+/// non-negative floats order like the floats, so tests compare stored words as for unorm. Its
+/// largest stored value, the bits of 1.0f, is the `max` that selects the float encoding below (no
+/// unorm depth_max equals it: those are 2^16 - 1 and 2^24 - 1).
+inline constexpr std::uint32_t kDepth32FMax = std::bit_cast<std::uint32_t>(1.0f);
 constexpr std::uint32_t depth_to_fixed(double z, std::uint32_t max = kDepthMax) {
     if (!(z > 0.0)) return 0;
     if (z >= 1.0) return max;
+    if (max == kDepth32FMax) return std::bit_cast<std::uint32_t>(static_cast<float>(z));
     return static_cast<std::uint32_t>(z * max + 0.5); // product exact to 2^-29
 }
 constexpr double depth_from_fixed(std::uint32_t d, std::uint32_t max = kDepthMax) {
+    if (max == kDepth32FMax) return std::bit_cast<float>(d);
     return static_cast<double>(d) / max;
 }
 
@@ -59,9 +68,12 @@ struct FramebufferError : std::invalid_argument {
 struct FramebufferConfig {
     int width = 0, height = 0;
     PixelFormat color = PixelFormat::Rgba8;
-    int depth_bits = 24;  ///< 0, 16 or 24
+    int depth_bits = 24;  ///< 0, 16, 24 or 32 (32: DEPTH32F, float depth)
     int stencil_bits = 0; ///< 0 or 8
     int accum_bits = 0;   ///< 0 or 16 (signed 16 bits per channel, AccumBuffer)
+    /// 0: an RGBA colour buffer in `color`. 8 or 12: a colour-index buffer of that many bits
+    /// (`color` is then unused) shown through a palette; no accumulation buffer (RGBA only).
+    int index_bits = 0;
 };
 
 /// glClear: which buffers, their clear values, and the state that restricts the clear (scissor
@@ -80,6 +92,10 @@ struct ClearRequest {
     /// Clears are dithered like fragments (4.1.9 applies to Clear); false by default because the
     /// cleared colour is usually representable, where dithering changes nothing.
     bool dither = false;
+    /// Colour-index buffers: glClearIndex's value (rounded to the nearest integer, its low
+    /// index_bits bits kept) written through glIndexMask's mask.
+    float index_value = 0;
+    std::uint32_t index_mask = ~0u;
 };
 
 class Framebuffer {
@@ -112,18 +128,36 @@ class Framebuffer {
     void clear(const ClearRequest& request);
     /// glAccum (spec 4.2.4) inside the scissor box. ACCUM and LOAD read the colour buffer, ADD and
     /// MULT change the accumulation buffer only, RETURN writes value * acc through the colour
-    /// mask. Throws FramebufferError without an accumulation buffer (GL: INVALID_OPERATION).
-    void accum(AccumOp op, float value, std::optional<ViewportRect> scissor, ColorMask mask);
+    /// mask, dithered to the colour buffer's bits when `dither` (DITHER enabled, 4.1.9 applies to
+    /// the values RETURN writes). Throws FramebufferError without an accumulation buffer (GL:
+    /// INVALID_OPERATION).
+    void accum(AccumOp op, float value, std::optional<ViewportRect> scissor, ColorMask mask,
+               bool dither = false);
     const AccumBuffer& accum_buffer() const; ///< throws FramebufferError without one
 
     /// The stored colour as RGBA8: the bytes for RGBA8 and SRGB8_ALPHA8 (encoded values), else
-    /// round(clamp(read_color) * 255).
+    /// round(clamp(read_color) * 255); for a colour-index buffer the palette entry of the index.
     Rgba8 pixel(int x, int y) const;
-    /// The stored colour decoded to float (linear for sRGB; beyond [0,1] for float formats).
+    /// The stored colour decoded to float (linear for sRGB; beyond [0,1] for float formats; the
+    /// palette entry for colour index).
     Rgba read_color(int x, int y) const;
     /// Stores through the format: unorm formats clamp and round; float formats clamp when
-    /// `clamp` is set (fragment colour clamping).
+    /// `clamp` is set (fragment colour clamping). Throws FramebufferError on a colour-index buffer.
     void store_color(int x, int y, Rgba c, bool clamp = true);
+
+    // Colour-index buffers (config().index_bits 8 or 12); every call below but index_mode()
+    // throws FramebufferError on an RGBA buffer.
+    bool index_mode() const { return config_.index_bits > 0; }
+    int index_bits() const { return config_.index_bits; }
+    std::uint32_t index(int x, int y) const; ///< the stored index
+    /// Stores the low index_bits bits of `value` through `write_mask` (glIndexMask).
+    void set_index(int x, int y, std::uint32_t value, std::uint32_t write_mask = ~0u);
+    /// The colour map used for display (pixel(), to_image()): initially a grey ramp, entry k =
+    /// k / (2^n - 1). set_palette throws unless the palette has index_bits bits.
+    const Palette& palette() const;
+    void set_palette(const Palette& p);
+    /// The index plane for the fragment stage (unchecked row access lives in IndexPlane).
+    IndexPlane& index_plane();
     std::uint32_t depth(int x, int y) const;   ///< throws without a depth buffer
     std::uint32_t stencil(int x, int y) const; ///< throws without a stencil buffer
     void set_pixel(int x, int y, Rgba8 c);     ///< RGBA8 only
@@ -171,6 +205,9 @@ class Framebuffer {
     std::vector<std::uint32_t> depth_;
     std::vector<std::uint8_t> stencil_;
     std::optional<AccumBuffer> accum_;
+    std::optional<IndexPlane> index_; // colour-index mode only
+    std::optional<Palette> palette_;
+    [[noreturn]] void not_index() const;
 };
 
 /// The colour a unorm channel of `bits` bits stores for v with the ordered dither at (x, y)

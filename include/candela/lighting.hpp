@@ -6,6 +6,7 @@
 
 #include "candela/color.hpp"
 #include "candela/math.hpp"
+#include "candela/palette.hpp"
 
 #include <array>
 #include <cstddef>
@@ -152,9 +153,8 @@ inline LitColor clamp_lit_color(const LitColor& c) {
     return {clamp01(c.primary), clamp01(c.secondary)};
 }
 
-/// Spec 2.14.6 for colour index: round c' to `fraction_bits` of fraction, keep the fraction and
-/// AND the integer part with 2^index_bits - 1.
-float mask_color_index(float index, int index_bits, int fraction_bits = 8);
+// Spec 2.14.6 for colour index: mask_color_index in candela/palette.hpp (one rule for the
+// lighting stage, fog and the palette).
 
 /// Batched structure-of-arrays evaluation (SIMD, runtime dispatch); same results as the scalar
 /// reference within 1e-5 relative.

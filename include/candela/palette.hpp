@@ -15,9 +15,15 @@
 
 namespace candela {
 
-/// The masked index: (integer part AND 2^n - 1) + fraction, in [0, 2^n). Throws
-/// std::invalid_argument for n outside 1..16.
-double mask_color_index(double index, int bits);
+/// The fraction_bits argument of mask_color_index that keeps the fraction exactly (as double).
+inline constexpr int kExactIndexFraction = -1;
+
+/// The masked index (spec 2.14.6): the index converted to fixed point with `fraction_bits` bits
+/// of fraction (round to nearest, halves away from zero; kExactIndexFraction keeps the double's
+/// fraction), then (integer part AND 2^n - 1) + fraction, in [0, 2^n). The one masking rule of
+/// the library: the lighting stage, fog and the palette all use it. Throws
+/// std::invalid_argument for n outside 1..30 or fraction_bits outside -1..16.
+double mask_color_index(double index, int bits, int fraction_bits = kExactIndexFraction);
 
 /// The entry an index selects: round to nearest, then AND 2^n - 1.
 std::uint32_t color_index_entry(double index, int bits);

@@ -165,7 +165,8 @@ struct StateKey {
     std::uint64_t fragment_ops : 1 = 0;
     std::uint64_t dither : 1 = 0;
     std::uint64_t fog_per_vertex : 1 = 0; // fog on with hint FASTEST: f computed per vertex
-    std::uint64_t reserved : 24 = 0;
+    std::uint64_t index_mode : 1 = 0;     // colour-index mode (FragmentState::index)
+    std::uint64_t reserved : 23 = 0;
 
     friend bool operator==(const StateKey&, const StateKey&) = default;
     std::uint64_t bits() const;
@@ -177,6 +178,16 @@ struct TextureBinding {
     std::shared_ptr<const Texture> texture;
     float lod_bias =
         0.0f; // the unit's TEXTURE_LOD_BIAS (TEXTURE_FILTER_CONTROL), added to the object's
+};
+
+/// Colour-index mode (docs/fragment-ops.md, "Colour-index mode"): the fragment carries its index
+/// in colour channel 0; texturing, colour sum, alpha test and blending are skipped (spec 3.8 -
+/// 4.1.8 apply to RGBA only); fog uses FOG_INDEX; dither, the logic op (INDEX_LOGIC_OP) and
+/// IndexMask act on the integer index. `mode` must agree with the target framebuffer.
+struct IndexModeState {
+    bool mode = false;
+    bool logic_op_enabled = false;  // INDEX_LOGIC_OP (the function is FragmentState::logic_op)
+    std::uint32_t write_mask = ~0u; // INDEX_WRITEMASK
 };
 
 /// Everything after rasterization (spec 3.8 - 4.1), in spec order; each section is the fragment
@@ -193,6 +204,7 @@ struct FragmentState {
     ColorMask color_mask;
     bool dither = true;               // DITHER (initially enabled)
     bool clamp_fragment_color = true; // ARB_color_buffer_float CLAMP_FRAGMENT_COLOR
+    IndexModeState index;             // colour-index mode
 };
 
 struct RenderState {

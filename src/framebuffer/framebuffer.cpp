@@ -15,9 +15,15 @@ void check_config(const FramebufferConfig& c) {
         throw FramebufferError("Framebuffer: size " + std::to_string(c.width) + "x" +
                                std::to_string(c.height) + " is outside 1.." +
                                std::to_string(Framebuffer::kMaxDimension));
-    if (c.depth_bits != 0 && c.depth_bits != 16 && c.depth_bits != 24)
+    if (c.depth_bits != 0 && c.depth_bits != 16 && c.depth_bits != 24 && c.depth_bits != 32)
         throw FramebufferError("Framebuffer: depth_bits " + std::to_string(c.depth_bits) +
-                               " is not 0, 16 or 24");
+                               " is not 0, 16, 24 or 32 (float)");
+    if (c.index_bits != 0 && c.index_bits != 8 && c.index_bits != 12)
+        throw FramebufferError("Framebuffer: index_bits " + std::to_string(c.index_bits) +
+                               " is not 0 (RGBA), 8 or 12");
+    if (c.index_bits != 0 && c.accum_bits != 0)
+        throw FramebufferError("Framebuffer: a colour-index buffer has no accumulation buffer "
+                               "(accumulation is RGBA only, spec 4.2.4)");
     if (c.stencil_bits != 0 && c.stencil_bits != 8)
         throw FramebufferError("Framebuffer: stencil_bits " + std::to_string(c.stencil_bits) +
                                " is not 0 or 8");
@@ -57,17 +63,57 @@ Framebuffer::Framebuffer(const FramebufferConfig& config)
     check_config(config);
     const std::size_t n =
         static_cast<std::size_t>(config.width) * static_cast<std::size_t>(config.height);
-    if (config.color == PixelFormat::Rgba8)
+    if (config.index_bits > 0) {
+        index_.emplace(config.width, config.height, config.index_bits);
+        palette_ = Palette::grayscale(config.index_bits);
+    } else if (config.color == PixelFormat::Rgba8) {
         rgba8_.assign(n, Rgba8{});
-    else
+    } else {
         bytes_.assign(n * static_cast<std::size_t>(info_->bytes_per_pixel), std::byte{0});
+    }
     if (config.depth_bits > 0) {
-        depth_max_ = (1u << config.depth_bits) - 1u;
+        depth_max_ = config.depth_bits == 32 ? kDepth32FMax : (1u << config.depth_bits) - 1u;
         depth_.assign(n, depth_max_); // GL's initial depth clear value is 1.0
     }
     if (config.stencil_bits > 0) stencil_.assign(n, 0);
     if (config.accum_bits > 0) accum_.emplace(config.width, config.height);
-    if (rgba8_.empty()) clear_color({0, 0, 0, 0}); // the packed encoding of zero (alpha absent = 1)
+    if (!bytes_.empty())
+        clear_color({0, 0, 0, 0}); // the packed encoding of zero (alpha absent = 1)
+}
+
+void Framebuffer::not_index() const {
+    throw FramebufferError("Framebuffer: colour-index access on an RGBA colour buffer");
+}
+
+std::uint32_t Framebuffer::index(int x, int y) const {
+    if (!index_) not_index();
+    checked(x, y);
+    return index_->load(x, y);
+}
+
+void Framebuffer::set_index(int x, int y, std::uint32_t value, std::uint32_t write_mask) {
+    if (!index_) not_index();
+    checked(x, y);
+    index_->write(x, y, value, write_mask);
+}
+
+const Palette& Framebuffer::palette() const {
+    if (!palette_) not_index();
+    return *palette_;
+}
+
+void Framebuffer::set_palette(const Palette& p) {
+    if (!palette_) not_index();
+    if (p.bits() != config_.index_bits)
+        throw FramebufferError("Framebuffer::set_palette: a " + std::to_string(p.bits()) +
+                               "-bit palette for a " + std::to_string(config_.index_bits) +
+                               "-bit colour-index buffer");
+    palette_ = p;
+}
+
+IndexPlane& Framebuffer::index_plane() {
+    if (!index_) not_index();
+    return *index_;
 }
 
 void Framebuffer::wrong_format() const {
@@ -90,12 +136,15 @@ Rgba Framebuffer::read_color(int x, int y) const {
         const Rgba8 p = rgba8_[i];
         return {p.r / 255.0f, p.g / 255.0f, p.b / 255.0f, p.a / 255.0f};
     }
+    if (index_) return palette_->at(index_->load(x, y));
     const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
     return unpack(config_.color, std::span<const std::byte>(bytes_.data() + i * bpp, bpp));
 }
 
 void Framebuffer::store_color(int x, int y, Rgba c, bool clamp) {
     const std::size_t i = checked(x, y);
+    if (index_)
+        throw FramebufferError("Framebuffer::store_color: the colour buffer holds colour indices");
     if (!rgba8_.empty()) {
         rgba8_[i] = to_rgba8(c);
         return;
@@ -107,6 +156,7 @@ void Framebuffer::store_color(int x, int y, Rgba c, bool clamp) {
 Rgba8 Framebuffer::pixel(int x, int y) const {
     const std::size_t i = checked(x, y);
     if (!rgba8_.empty()) return rgba8_[i];
+    if (index_) return to_rgba8(palette_->at(index_->load(x, y)));
     if (info_->srgb) { // the encoded bytes, as a display shows them
         const auto* p = bytes_.data() + i * static_cast<std::size_t>(info_->bytes_per_pixel);
         return {static_cast<std::uint8_t>(p[0]), static_cast<std::uint8_t>(p[1]),
@@ -161,6 +211,9 @@ void Framebuffer::fill_color(const ViewportRect& r, Rgba c, ColorMask mask, bool
 }
 
 void Framebuffer::clear_color(Rgba c) {
+    if (index_)
+        throw FramebufferError("Framebuffer::clear_color: the colour buffer holds colour indices "
+                               "(clear it with ClearRequest::index_value)");
     if (!rgba8_.empty()) {
         std::fill(rgba8_.begin(), rgba8_.end(), to_rgba8(c));
         return;
@@ -181,7 +234,15 @@ void Framebuffer::clear(const ClearRequest& q) {
         clip_to(q.scissor.value_or(ViewportRect{0, 0, width(), height()}), width(), height());
     if (r.width <= 0) return;
     const bool whole = r.x == 0 && r.y == 0 && r.width == width() && r.height == height();
-    if (q.color) {
+    if (q.color && index_) {
+        const std::uint32_t v = index_to_bits(q.index_value, config_.index_bits);
+        if (whole) {
+            index_->clear(v, q.index_mask);
+        } else {
+            for (int y = r.y; y < r.y + r.height; ++y)
+                for (int x = r.x; x < r.x + r.width; ++x) index_->write(x, y, v, q.index_mask);
+        }
+    } else if (q.color) {
         if (whole && q.color_mask.all() && !q.dither)
             clear_color(q.color_value);
         else
@@ -204,7 +265,7 @@ void Framebuffer::clear(const ClearRequest& q) {
 }
 
 void Framebuffer::accum(AccumOp op, float value, std::optional<ViewportRect> scissor,
-                        ColorMask mask) {
+                        ColorMask mask, bool dither) {
     if (!accum_) throw FramebufferError("Framebuffer::accum: no accumulation buffer");
     const ViewportRect r =
         clip_to(scissor.value_or(ViewportRect{0, 0, width(), height()}), width(), height());
@@ -230,8 +291,8 @@ void Framebuffer::accum(AccumOp op, float value, std::optional<ViewportRect> sci
         std::size_t i = 0;
         for (int y = r.y; y < r.y + r.height; ++y)
             for (int x = r.x; x < r.x + r.width; ++x, ++i) {
-                const Rgba v =
-                    mask.all() ? out[i] : apply_color_mask(mask, out[i], read_color(x, y));
+                const Rgba c = dither ? dither_for_format(*info_, out[i], x, y) : out[i];
+                const Rgba v = mask.all() ? c : apply_color_mask(mask, c, read_color(x, y));
                 store_color(x, y, v);
             }
         return;

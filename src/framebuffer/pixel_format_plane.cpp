@@ -96,6 +96,12 @@ void IndexPlane::store(int x, int y, float index, std::uint32_t write_mask) {
     v = static_cast<std::uint16_t>((v & ~m) | (index_to_bits(index, bits_) & m));
 }
 
+void IndexPlane::write(int x, int y, std::uint32_t value, std::uint32_t write_mask) {
+    auto& v = indices_[offset(x, y)];
+    const std::uint32_t m = write_mask & index_mask();
+    v = static_cast<std::uint16_t>((v & ~m) | (value & m));
+}
+
 std::uint32_t IndexPlane::load(int x, int y) const {
     return indices_[offset(x, y)];
 }

@@ -41,6 +41,8 @@ bool* flag_for(Context& ctx, GLenum cap) {
         return &s.fragment.blend.enabled;
     case GL_COLOR_LOGIC_OP:
         return &s.fragment.logic_op_enabled;
+    case GL_INDEX_LOGIC_OP: // == GL_LOGIC_OP (GL 1.0's name)
+        return &s.fragment.index.logic_op_enabled;
     default:
         break;
     }

@@ -1,6 +1,7 @@
 // Whole-framebuffer operations: clear values and glClear (spec 4.2.3), glReadPixels (4.3.2),
 // glPixelStore (3.6.1), glFinish and glFlush.
 #include "gl/context.hpp"
+#include "gl/index_readback.hpp"
 #include "gl/pixel_store.hpp"
 
 #include <GL/gl.h>
@@ -25,6 +26,7 @@ struct Layout {
     int components = 0;          // per pixel
     int order[4] = {0, 1, 2, 3}; // which RGBA channel goes to component i; 4 = luminance
     bool depth = false;
+    bool index = false;
 };
 
 std::optional<Layout> layout_for(GLenum format) {
@@ -51,6 +53,8 @@ std::optional<Layout> layout_for(GLenum format) {
         return Layout{2, {4, 3, 0, 0}, false};
     case GL_DEPTH_COMPONENT:
         return Layout{1, {0, 0, 0, 0}, true};
+    case GL_COLOR_INDEX: // the index buffer, index_readback.hpp
+        return Layout{1, {0, 0, 0, 0}, false, true};
     default:
         return std::nullopt;
     }
@@ -157,6 +161,8 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     r.stencil_mask = ctx->state.fragment.stencil.front.write_mask;
     if (ctx->state.scissor.enabled) r.scissor = ctx->state.scissor.rect;
     r.dither = ctx->state.fragment.dither;
+    r.index_value = ctx->clear_values.index; // colour-index mode
+    r.index_mask = ctx->state.fragment.index.write_mask;
     try {
         fb->clear(r);
     } catch (const std::exception&) {
@@ -199,7 +205,7 @@ void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
     std::optional<ViewportRect> scissor;
     if (ctx->state.scissor.enabled) scissor = ctx->state.scissor.rect;
     try {
-        fb->accum(a, value, scissor, ctx->state.fragment.color_mask);
+        fb->accum(a, value, scissor, ctx->state.fragment.color_mask, ctx->state.fragment.dither);
     } catch (const std::exception&) {
         ctx->record_error(GL_INVALID_OPERATION);
     }
@@ -271,6 +277,9 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
     if (w < 0 || h < 0) return ctx->record_error(GL_INVALID_VALUE);
     Framebuffer* fb = ctx->framebuffer();
     if (layout->depth && fb && !fb->has_depth()) return ctx->record_error(GL_INVALID_OPERATION);
+    // Spec 4.3.2: COLOR_INDEX needs a colour-index buffer, the colour formats an RGBA one.
+    if (!layout->depth && layout->index != ctx->index_mode())
+        return ctx->record_error(GL_INVALID_OPERATION);
     if (!fb || !pixels || w == 0 || h == 0) return;
     const PixelStoreModes& pack = ctx->pack;
     const std::size_t group = size * static_cast<std::size_t>(layout->components);
@@ -285,6 +294,11 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
             const long long wx = static_cast<long long>(x) + i;
             if (wx < 0 || wx >= fb->width()) continue;
             unsigned char* dst = row + static_cast<std::size_t>(i) * group;
+            if (layout->index) {
+                store_index_component(dst, type, fb->index(int(wx), int(wy)), IndexTransfer{},
+                                      swap);
+                continue;
+            }
             if (layout->depth) {
                 const double d = depth_from_fixed(fb->depth(int(wx), int(wy)), fb->depth_max());
                 store_component(dst, type, static_cast<float>(d), swap);

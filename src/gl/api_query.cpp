@@ -221,8 +221,9 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_BLEND_DST:
         return out.integer(0, blend_factor_to_gl(ctx.state.fragment.blend.dst_rgb)), true;
     case GL_RGBA_MODE:
-        return out.boolean(0, true), true;
+        return out.boolean(0, !ctx.index_mode()), true;
     case GL_INDEX_MODE:
+        return out.boolean(0, ctx.index_mode()), true;
     case GL_DOUBLEBUFFER:
     case GL_STEREO:
         return out.boolean(0, false), true;
@@ -230,7 +231,7 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
     case GL_ALPHA_BITS:
-        return out.integer(0, 8), true;
+        return out.integer(0, ctx.index_mode() ? 0 : 8), true; // no RGBA bits in index mode
     case GL_DEPTH_BITS:
         return out.integer(0, ctx.depth_bits), true;
     case GL_STENCIL_BITS:
@@ -243,6 +244,11 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_ACCUM_CLEAR_VALUE:
         return put_color(out, ctx.clear_values.accum), true;
     case GL_INDEX_BITS:
+        return out.integer(0, ctx.index_bits), true;
+    case GL_INDEX_CLEAR_VALUE:
+        return out.value(0, ctx.clear_values.index), true;
+    case GL_INDEX_WRITEMASK:
+        return out.integer(0, ctx.state.fragment.index.write_mask), true;
     case GL_AUX_BUFFERS:
         return out.integer(0, 0), true;
     case GL_SUBPIXEL_BITS:

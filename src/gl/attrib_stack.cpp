@@ -21,6 +21,7 @@ bool push_attrib(Context& ctx, GLbitfield mask) {
     s.list_base = ctx.lists.base;
     s.active_texture = ctx.active_texture;
     s.clear_stencil = ctx.clear_values.stencil;
+    s.clear_index = ctx.clear_values.index;
     for (std::size_t u = 0; u < ctx.texture_units.size(); ++u) {
         s.texture_enables[u] = ctx.texture_units[u].enabled;
         for (std::size_t t = 0; t < 3; ++t)
@@ -54,6 +55,7 @@ void restore_enables(RenderState& to, const RenderState& from, LightingParams& l
     to.fragment.stencil.enabled = from.fragment.stencil.enabled;
     to.fragment.blend.enabled = from.fragment.blend.enabled;
     to.fragment.logic_op_enabled = from.fragment.logic_op_enabled;
+    to.fragment.index.logic_op_enabled = from.fragment.index.logic_op_enabled;
     to.fragment.dither = from.fragment.dither;
 }
 
@@ -118,6 +120,9 @@ bool pop_attrib(Context& ctx) {
         st.fragment.color_mask = f.color_mask;
         st.fragment.dither = f.dither;
         ctx.clear_values.color = s.clear_color;
+        st.fragment.index.logic_op_enabled = f.index.logic_op_enabled; // colour-index mode
+        st.fragment.index.write_mask = f.index.write_mask;
+        ctx.clear_values.index = s.clear_index;
     }
     if (m & GL_FOG_BIT) st.fragment.fog = s.state.fragment.fog;
     if (m & GL_STENCIL_BUFFER_BIT) {

@@ -32,6 +32,7 @@ struct AttribSnapshot {
     GLuint list_base = 0;
     int active_texture = 0;
     int clear_stencil = 0;
+    float clear_index = 0;
     std::array<std::array<bool, 3>, kMaxTextureUnits> texture_enables{};
     std::array<std::array<std::shared_ptr<TextureObject>, 3>, kMaxTextureUnits> texture_bindings{};
 };

@@ -100,6 +100,7 @@ void Context::bind_drawable(int width, int height) {
         config.width = width, config.height = height;
         config.depth_bits = depth_bits, config.stencil_bits = stencil_bits;
         config.accum_bits = accum_bits;
+        config.index_bits = index_bits;
         framebuffer_ = std::make_unique<Framebuffer>(config);
     }
     if (!drawable_bound_once_) {

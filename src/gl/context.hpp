@@ -143,6 +143,14 @@ class Context {
     /// The ancillary buffers the drawable has (OSMesa depth/stencil/accum bits), set before the
     /// first bind_drawable: depth 0, 16 or 24; stencil 0 or 8; accumulation 0 or 16.
     int depth_bits = 24, stencil_bits = 0, accum_bits = 0;
+    /// Colour-index mode (OSMESA_COLOR_INDEX): the index bits of the drawable, 0 for RGBA. Set
+    /// with set_index_mode before the first bind_drawable.
+    int index_bits = 0;
+    void set_index_mode(int bits) {
+        index_bits = bits;
+        state.fragment.index.mode = bits > 0;
+    }
+    bool index_mode() const { return index_bits > 0; }
     Framebuffer* framebuffer() { return framebuffer_.get(); }
     Renderer& renderer() { return renderer_; }
 

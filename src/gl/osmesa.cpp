@@ -33,11 +33,12 @@ thread_local OSMesaContext g_current_osmesa = nullptr;
 
 bool valid_format(GLenum f) {
     return f == OSMESA_RGBA || f == OSMESA_BGRA || f == OSMESA_ARGB || f == OSMESA_RGB ||
-           f == OSMESA_BGR || f == OSMESA_RGB_565;
+           f == OSMESA_BGR || f == OSMESA_RGB_565 || f == OSMESA_COLOR_INDEX;
 }
 
 bool valid_type(GLenum format, GLenum type) {
     if (format == OSMESA_RGB_565) return type == GL_UNSIGNED_SHORT_5_6_5;
+    if (format == OSMESA_COLOR_INDEX) return type == GL_UNSIGNED_BYTE; // one index a pixel
     return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
 }
 
@@ -58,9 +59,24 @@ void channel_order(GLenum format, int order[4]) {
     std::memcpy(order, o, sizeof(int) * 4);
 }
 
+/// Colour-index mode: one GL_UNSIGNED_BYTE index per pixel, as Mesa's OSMesa stored them (the
+/// buffer is 8 bits deep, so the stored 8-bit index goes out unchanged).
+void deliver_indices(const osmesa_context& c, const Framebuffer& fb) {
+    const int w = std::min<int>(c.width, fb.width()), h = std::min<int>(c.height, fb.height());
+    const std::size_t row_pixels =
+        static_cast<std::size_t>(c.row_length > 0 ? c.row_length : c.width);
+    auto* base = static_cast<unsigned char*>(c.buffer);
+    for (int y = 0; y < h; ++y) {
+        const int client_row = c.y_up ? y : c.height - 1 - y;
+        unsigned char* row = base + static_cast<std::size_t>(client_row) * row_pixels;
+        for (int x = 0; x < w; ++x) row[x] = static_cast<unsigned char>(fb.index(x, y) & 0xFFu);
+    }
+}
+
 /// Writes the framebuffer into the client buffer (glFinish/glFlush).
 void deliver(const osmesa_context& c, const Framebuffer& fb) {
     if (!c.buffer) return;
+    if (c.format == OSMESA_COLOR_INDEX) return deliver_indices(c, fb);
     const int w = std::min<int>(c.width, fb.width()), h = std::min<int>(c.height, fb.height());
     const std::size_t row_pixels =
         static_cast<std::size_t>(c.row_length > 0 ? c.row_length : c.width);
@@ -106,7 +122,7 @@ void deliver(const osmesa_context& c, const Framebuffer& fb) {
 }
 
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
-    if (!valid_format(format)) return nullptr; // colour-index mode: not supported (status.md)
+    if (!valid_format(format)) return nullptr;
     if (depth < 0 || stencil < 0 || accum < 0) return nullptr;
     OSMesaContext c = new (std::nothrow) osmesa_context;
     if (!c) return nullptr;
@@ -120,6 +136,12 @@ OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
     c->gl.depth_bits = depth == 0 ? 0 : depth <= 16 ? 16 : 24;
     c->gl.stencil_bits = stencil > 0 ? 8 : 0;
     c->gl.accum_bits = accum > 0 ? 16 : 0;
+    if (format == OSMESA_COLOR_INDEX) {
+        // 8 index bits, as Mesa's OSMesa gave; no accumulation buffer, which holds RGBA only
+        // (glAccum is INVALID_OPERATION in colour-index mode whatever was asked for).
+        c->gl.set_index_mode(8);
+        c->gl.accum_bits = 0;
+    }
     c->depth_bits = c->gl.depth_bits;
     c->gl.on_present = [c](const Framebuffer& fb) { deliver(*c, fb); };
     return c;

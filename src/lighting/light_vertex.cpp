@@ -133,19 +133,4 @@ float light_vertex_index(const LightingSetup& setup, Face face, Vec4 eye_positio
     return std::min(c, sm);
 }
 
-float mask_color_index(float index, int index_bits, int fraction_bits) {
-    if (index_bits < 1 || index_bits > 30 || fraction_bits < 0 || fraction_bits > 16)
-        throw std::invalid_argument("mask_color_index: index_bits must be in [1, 30] and "
-                                    "fraction_bits in [0, 16]");
-    if (!std::isfinite(index)) return 0.0f; // unspecified by the spec; never UB here
-    const double scale = std::ldexp(1.0, fraction_bits);
-    // Only the low index_bits of the integer part survive, so reduce before converting.
-    const double period = std::ldexp(1.0, index_bits);
-    double x = std::fmod(static_cast<double>(index), period);
-    const auto fixed = static_cast<std::int64_t>(std::llround(x * scale));
-    const std::int64_t integer = (fixed >> fraction_bits) & ((std::int64_t{1} << index_bits) - 1);
-    const std::int64_t fraction = fixed & ((std::int64_t{1} << fraction_bits) - 1);
-    return static_cast<float>(static_cast<double>(integer) + static_cast<double>(fraction) / scale);
-}
-
 } // namespace candela

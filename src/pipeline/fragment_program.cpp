@@ -260,10 +260,6 @@ void store_generic(FragmentQuad& q, const DrawContext& ctx) {
     }
 }
 
-void push(FragmentProgram& p, QuadFn f) {
-    p.stages[static_cast<std::size_t>(p.stage_count++)] = f;
-}
-
 QuadFn shade_fn(ShadeModel s, bool secondary) {
     switch (s) {
     case ShadeModel::Flat:
@@ -278,7 +274,21 @@ QuadFn shade_fn(ShadeModel s, bool secondary) {
     return &shade_stage<ShadeModel::Smooth, false>;
 }
 
+void push(FragmentProgram& p, QuadFn f) {
+    p.stages[static_cast<std::size_t>(p.stage_count++)] = f;
+}
+
 } // namespace
+
+void push_stage(FragmentProgram& p, QuadFn f) {
+    push(p, f);
+}
+QuadFn depth_stage_fn(CompareFunc f, bool write) {
+    return write ? depth_fn<true>(f) : depth_fn<false>(f);
+}
+QuadFn stencil_depth_stage_fn(bool depth) {
+    return depth ? &stencil_depth_stage<true> : &stencil_depth_stage<false>;
+}
 
 void process_chain(FragmentQuad& q, const DrawContext& ctx) {
     const FragmentProgram& p = *ctx.program;
@@ -348,6 +358,10 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
                       info.channels[3].bits};
     p.mask = f.color_mask;
     p.dither = f.dither;
+    if (key.index_mode) { // colour-index mode: its own chain (fragment_index.cpp)
+        make_index_stages(p, state, key, target);
+        return p;
+    }
 
     // The chain.
     const bool can_discard = f.alpha_test.enabled || p.stencil_on;

@@ -56,6 +56,10 @@ struct FragmentProgram {
     bool dither = false;
     bool clamp = true; // fragment colour clamping (always for unorm formats)
     const PixelFormatInfo* format = nullptr;
+    // Colour-index mode (fragment_index.cpp).
+    int index_bits = 0; // the target's index bits; 0 in RGBA mode
+    bool index_logic = false;
+    std::uint32_t index_write_mask = ~0u;
 
     int stage_count = 0;
     std::array<QuadFn, kMaxFragmentStages> stages{};
@@ -73,5 +77,15 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
 
 /// The quad routine of the general path: runs ctx.program's stages.
 void process_chain(FragmentQuad& q, const DrawContext& ctx);
+
+// Shared with the colour-index chain (fragment_index.cpp).
+void push_stage(FragmentProgram& p, QuadFn f);
+/// The depth test stage alone (early or late), and the stencil test with the depth test.
+QuadFn depth_stage_fn(CompareFunc f, bool write);
+QuadFn stencil_depth_stage_fn(bool depth);
+/// Colour-index mode: the stages of a colour-index draw into `p` (spec order: shade the index,
+/// fog with FOG_INDEX, stencil and depth, then dither, logic op, IndexMask and store).
+void make_index_stages(FragmentProgram& p, const RenderState& state, const StateKey& key,
+                       const Framebuffer& target);
 
 } // namespace candela::pipeline

@@ -55,6 +55,14 @@ StateKey RenderState::key() const {
                      f.blend.enabled || f.logic_op_enabled || !f.color_mask.all();
     k.dither = f.dither;
     k.fog_per_vertex = f.fog.enabled && !fog_per_fragment(f.fog.hint);
+    if (f.index.mode) {
+        // Colour-index mode: the index stage chain (fragment_program.cpp); lighting per vertex
+        // with the index equation (no per-fragment Phong), no colour sum, no texturing.
+        k.index_mode = 1;
+        k.fragment_ops = 1;
+        k.color_sum = 0;
+        if (shade == ShadeModel::Phong) k.shade = static_cast<std::uint64_t>(ShadeModel::Smooth);
+    }
     return k;
 }
 

@@ -135,6 +135,11 @@ StateKey draw_key(const RenderState& state, const Framebuffer& target) {
 void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexStream& stream,
                     Framebuffer& target) {
     validate(state, stream);
+    if (state.fragment.index.mode != target.index_mode())
+        throw DrawError(
+            state.fragment.index.mode
+                ? "draw: colour-index state (fragment.index.mode) on an RGBA target"
+                : "draw: RGBA state on a colour-index target (set fragment.index.mode)");
     const StateKey key = draw_key(state, target);
     const Routines& routines = impl_->routines.get(key);
     const Layouts layouts = make_layouts(state, key);
@@ -143,7 +148,8 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     VertexBuffer& vb = impl_->vertices;
     vb.reset(stream.vertex_count, layouts.vertex.count);
     const VertexTransforms transforms = make_vertex_transforms(state);
-    const VertexStageInput vin{state, key, layouts.vertex, transforms, stream};
+    const VertexStageInput vin{state,      key,    layouts.vertex,
+                               transforms, stream, target.index_mode() ? target.index_bits() : 0};
     constexpr std::size_t kJob = 16 * kVertexBatch;
     const std::size_t jobs = (stream.vertex_count + kJob - 1) / kJob;
     impl_->pool.run(jobs, [&](std::size_t j, int) {

@@ -1,5 +1,6 @@
 #include "vertex_stage.hpp"
 
+#include "candela/palette.hpp"
 #include "texgen.hpp"
 #include "vertex_lighting.hpp"
 
@@ -118,7 +119,7 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
             for (int c = 0; c < 4; ++c) store(out.slot(L.eye_pos + c) + b, eye.c(c), n);
             for (int c = 0; c < 3; ++c) store(out.slot(L.eye_normal + c) + b, nrm.c(c), n);
             for (int c = 0; c < 4; ++c) store(out.slot(L.current_color + c) + b, col.c(c), n);
-        } else if (key.lighting) {
+        } else if (key.lighting && !key.index_mode) {
             const LitBatchIn li{n,     eye.x, eye.y, eye.z, eye.w, nrm.x,
                                 nrm.y, nrm.z, col.x, col.y, col.z, col.w};
             for (int face = 0; face < (key.two_sided ? 2 : 1); ++face) {
@@ -132,7 +133,7 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
                     clamp_in_place(out.slot(q + c) + b, n);
                 }
             }
-        } else {
+        } else { // also colour-index mode, where the colours are carried but unused
             fetch(s.secondary_color, b, n, sec);
             for (int c = 0; c < 4; ++c) {
                 store_clamped(out.slot(L.primary[0] + c) + b, col.c(c), n);
@@ -150,6 +151,14 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
             fetch(s.color_index, b, n, tmp);
             store(out.slot(L.index[0]) + b, tmp.x, n);
         }
+        // Colour-index mode: every index, lit or not, is masked to the buffer's bits with its
+        // fraction kept (2.14.6), before flat shading, clipping and interpolation.
+        if (in.index_bits > 0)
+            for (int face = 0; face < (key.lighting && key.two_sided ? 2 : 1); ++face) {
+                float* idx = out.slot(L.index[face]) + b;
+                for (std::size_t i = 0; i < n; ++i)
+                    idx[i] = static_cast<float>(mask_color_index(idx[i], in.index_bits));
+            }
 
         // Fog coordinate.
         float* fog = out.slot(L.fog) + b;

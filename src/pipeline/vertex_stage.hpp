@@ -25,6 +25,8 @@ struct VertexStageInput {
     const VertexLayout& layout;
     const VertexTransforms& transforms;
     const VertexStream& stream;
+    /// Colour-index mode: the target's index bits, for the masking of 2.14.6 (0: RGBA mode).
+    int index_bits = 0;
 };
 
 inline constexpr std::size_t kVertexBatch = 64;

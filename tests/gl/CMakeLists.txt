@@ -1,9 +1,20 @@
 candela_add_test(test_gl LABEL gl
   SOURCES errors_test.cpp lighting_state_test.cpp matrix_test.cpp osmesa_test.cpp
-          generated_test.cpp lists_attrib_test.cpp
+          generated_test.cpp lists_attrib_test.cpp color_index_test.cpp
   LIBS candela_gl)
 target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}")
 add_subdirectory(mesa)
+
+# Colour-index mode (no Mesa oracle): the color_index example against its reviewed image.
+if(TARGET color_index_candela)
+  add_test(NAME gl_color_index_expected
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:color_index_candela>
+                   -DCOMPARE_EXE=$<TARGET_FILE:compare_images>
+                   -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/color_index/color_index_expected.png
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/color_index
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/color_index/run_expected.cmake)
+  set_tests_properties(gl_color_index_expected PROPERTIES LABELS gl TIMEOUT 120)
+endif()
 
 # make install, then build and run programs against the installed prefix as a user would.
 add_test(NAME gl_install_and_consume

@@ -126,7 +126,7 @@ TEST(OsMesa, AncillaryBuffersAsRequestedAndColorIndexRefused) {
     glAccum(GL_LOAD, 1.0f); // no accumulation buffer
     EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
     OSMesaDestroyContext(n);
-    EXPECT_EQ(OSMesaCreateContextExt(OSMESA_COLOR_INDEX, 16, 0, 0, nullptr), nullptr);
+    // OSMESA_COLOR_INDEX contexts: tests/gl/color_index_test.cpp
 }
 
 using GlReadPixels = GlTest;

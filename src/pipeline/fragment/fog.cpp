@@ -1,6 +1,7 @@
 // Fog factor and the colour-index fog blend.
 
 #include "candela/fog.hpp"
+#include "candela/palette.hpp"
 
 #include "candela/fragment_error.hpp"
 #include "candela/saturate.hpp"
@@ -40,14 +41,10 @@ float apply_fog_index(float fog_index, float f, float index, int index_bits) {
     if (index_bits < 1 || index_bits > 16)
         throw FragmentStateError("colour-index fog: index bits must be in [1, 16], got " +
                                  std::to_string(index_bits));
-    const float limit = static_cast<float>(1u << index_bits);
-    // Mask the integer part with 2^n - 1, keep the fraction: x mod 2^n for x >= 0.
-    auto mask = [limit](float x) {
-        if (!std::isfinite(x)) return 0.0f;
-        const float m = std::fmod(x, limit);
-        return m < 0 ? m + limit : m;
-    };
-    return mask(index + (1 - f) * mask(fog_index));
+    // The library's one masking rule (palette.hpp): integer part AND 2^n - 1, fraction kept.
+    const double fi = mask_color_index(fog_index, index_bits);
+    const double sum = static_cast<double>(index) + (1.0 - static_cast<double>(f)) * fi;
+    return static_cast<float>(mask_color_index(sum, index_bits));
 }
 
 void fog_span(const FogState& fog, std::span<const float> coords, std::span<Rgba> colors) {
