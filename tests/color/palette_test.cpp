@@ -84,3 +84,20 @@ TEST(Palette, CheckedAccessNamesTheEntry) {
 
 } // namespace
 } // namespace candela
+
+namespace candela {
+namespace {
+
+TEST(ColorIndexMask, FractionBitsRoundTheFixedPointFirst) {
+    // -1.25 with one fraction bit: -2.5 rounds away from zero to -3 -> -1.5 -> 254.5; exact it
+    // is 254.75.
+    EXPECT_DOUBLE_EQ(mask_color_index(-1.25, 8, 1), 254.5);
+    EXPECT_DOUBLE_EQ(mask_color_index(-1.25, 8), 254.75);
+    EXPECT_DOUBLE_EQ(mask_color_index(3.999, 2, 4), 0.0); // 4.0 after rounding, masked to 0
+    EXPECT_DOUBLE_EQ(mask_color_index(4100.3, 12, 2), 4.25);
+    EXPECT_THROW(mask_color_index(1.0, 31), std::invalid_argument);
+    EXPECT_THROW(mask_color_index(1.0, 8, 17), std::invalid_argument);
+}
+
+} // namespace
+} // namespace candela

@@ -173,3 +173,71 @@ TEST(FramebufferConfig, CopiesAreIndependentValues) {
 
 } // namespace
 } // namespace candela
+
+namespace candela {
+namespace {
+
+TEST(FramebufferIndex, ClearsByIndexThroughMaskAndScissorAndShowsThePalette) {
+    FramebufferConfig c{4, 4};
+    c.index_bits = 12;
+    Framebuffer fb(c);
+    EXPECT_TRUE(fb.index_mode());
+    ClearRequest q;
+    q.color = true;
+    q.index_value = 4096 + 0x2B7 + 0.4f; // rounds to 0x12B7, keeps 12 bits
+    fb.clear(q);
+    EXPECT_EQ(fb.index(3, 3), 0x2B7u);
+    q.index_value = 0xFFF;
+    q.index_mask = 0x00F;
+    q.scissor = ViewportRect{1, 1, 2, 2};
+    fb.clear(q);
+    EXPECT_EQ(fb.index(1, 1), 0x2BFu);
+    EXPECT_EQ(fb.index(0, 0), 0x2B7u); // outside the scissor box
+    Palette p(12);
+    p.set(0x2BF, {0.25f, 0.5f, 0.75f, 1});
+    fb.set_palette(p);
+    EXPECT_EQ(fb.pixel(1, 1), (Rgba8{64, 128, 191, 255}));
+    EXPECT_EQ(fb.to_image().at(1, 2, 1), 128); // row 1 from the bottom is image row 2 of 4
+    EXPECT_THROW(fb.set_palette(Palette(8)), FramebufferError);
+    EXPECT_THROW(fb.clear_color({1, 0, 0, 1}), FramebufferError);
+}
+
+TEST(FramebufferIndex, ConfigurationErrorsNameTheField) {
+    FramebufferConfig c{4, 4};
+    c.index_bits = 10;
+    EXPECT_THROW(Framebuffer{c}, FramebufferError);
+    c.index_bits = 8;
+    c.accum_bits = 16; // accumulation is RGBA only
+    EXPECT_THROW(Framebuffer{c}, FramebufferError);
+    c.accum_bits = 0;
+    c.depth_bits = 32;
+    EXPECT_NO_THROW(Framebuffer{c});
+}
+
+TEST(FramebufferAccum, ReturnIsDitheredWhenAsked) {
+    FramebufferConfig c{4, 4};
+    c.accum_bits = 16;
+    Framebuffer fb(c);
+    fb.clear_color({0.5f, 0.25f, 0.75f, 1}); // ACCUM/LOAD read it back
+    fb.accum(AccumOp::Load, 1.0f, std::nullopt, {});
+    // stored 128/255, 64/255, 191/255 times 0.3: 38.4, 19.2, 57.3 codes
+    fb.accum(AccumOp::Return, 0.3f, std::nullopt, {}, false);
+    EXPECT_EQ(fb.pixel(0, 0).r, 38);
+    EXPECT_EQ(fb.pixel(3, 2).r, 38);
+    fb.accum(AccumOp::Return, 0.3f, std::nullopt, {}, true);
+    int red_sum = 0, ups = 0;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const Rgba8 p = fb.pixel(x, y);
+            EXPECT_TRUE(p.r == 38 || p.r == 39) << int(p.r);
+            EXPECT_TRUE(p.b == 57 || p.b == 58) << int(p.b);
+            red_sum += p.r;
+            ups += p.r == 39;
+        }
+    EXPECT_GT(ups, 0);                   // some round up ...
+    EXPECT_LT(ups, 16);                  // ... not all
+    EXPECT_NEAR(red_sum / 16.0, 38.4, 0.2); // the 4x4 block averages to the value
+}
+
+} // namespace
+} // namespace candela
