@@ -234,8 +234,8 @@ TEST(FramebufferAccum, ReturnIsDitheredWhenAsked) {
             red_sum += p.r;
             ups += p.r == 39;
         }
-    EXPECT_GT(ups, 0);                   // some round up ...
-    EXPECT_LT(ups, 16);                  // ... not all
+    EXPECT_GT(ups, 0);                      // some round up ...
+    EXPECT_LT(ups, 16);                     // ... not all
     EXPECT_NEAR(red_sum / 16.0, 38.4, 0.2); // the 4x4 block averages to the value
 }
 
