@@ -63,12 +63,14 @@ struct Mesh {
     std::vector<float> normal;
     std::vector<std::uint32_t> indices;
 
+    // push_back rather than insert(end, {...}): GCC 12 reports a false stringop-overflow for the
+    // initializer-list insert once enough is inlined around it.
     void vertex(float x, float y, float z = 0, float w = 1) {
-        pos.insert(pos.end(), {x * w, y * w, z * w, w});
+        for (const float v : {x * w, y * w, z * w, w}) pos.push_back(v);
     }
     void vertex(float x, float y, float z, Rgba c) {
         vertex(x, y, z);
-        color.insert(color.end(), {c.r, c.g, c.b, c.a});
+        for (const float v : {c.r, c.g, c.b, c.a}) color.push_back(v);
     }
     VertexStream stream() const {
         VertexStream s;
