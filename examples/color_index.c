@@ -128,8 +128,9 @@ static void draw(void) {
     for (int i = 0; i < 6; ++i) {
         const float x = -2.6f + 1.05f * (float)i;
         glIndexi(i + 1);
-        glVertex3f(x, 3.4f, -8.0f), glVertex3f(x + 0.8f, 3.3f, -8.0f);
-        glVertex3f(x + 0.4f, 3.9f, -8.0f);
+        /* at z = -12 the top of the view is y = 4.37 (fovy 40) */
+        glVertex3f(x, 3.8f, -12.0f), glVertex3f(x + 0.8f, 3.7f, -12.0f);
+        glVertex3f(x + 0.4f, 4.3f, -12.0f);
     }
     glEnd();
 }
