@@ -253,13 +253,17 @@ TEST_F(GlIndexTest, FogAtKnownDepthsFollowsTheIndexFormula) {
     glFogf(GL_FOG_START, 2);
     glFogf(GL_FOG_END, 10);
     glFogf(GL_FOG_DENSITY, 0.1f);
-    for (const Case& c : cases) {
-        glClear(GL_COLOR_BUFFER_BIT);
-        glFogi(GL_FOG_MODE, static_cast<GLint>(c.mode));
-        glIndexf(c.index);
-        quad(c.z_eye);
-        EXPECT_EQ(at(3, 3), fogged_index(c.index, c.f, 37.0))
-            << "mode 0x" << std::hex << c.mode << std::dec << " z " << c.z_eye;
+    for (const GLenum hint : {GL_NICEST, GL_FASTEST}) { // per fragment, then per vertex
+        glHint(GL_FOG_HINT, hint);
+        for (const Case& c : cases) {
+            glClear(GL_COLOR_BUFFER_BIT);
+            glFogi(GL_FOG_MODE, static_cast<GLint>(c.mode));
+            glIndexf(c.index);
+            quad(c.z_eye);
+            EXPECT_EQ(at(3, 3), fogged_index(c.index, c.f, 37.0))
+                << "mode 0x" << std::hex << c.mode << std::dec << " z " << c.z_eye << " hint 0x"
+                << std::hex << hint;
+        }
     }
 }
 
