@@ -222,8 +222,9 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_BLEND_DST:
         return out.integer(0, blend_factor_to_gl(ctx.state.fragment.blend.dst_rgb)), true;
     case GL_RGBA_MODE:
-        return out.boolean(0, true), true;
+        return out.boolean(0, !ctx.index_mode()), true;
     case GL_INDEX_MODE:
+        return out.boolean(0, ctx.index_mode()), true;
     case GL_DOUBLEBUFFER:
     case GL_STEREO:
         return out.boolean(0, false), true;
@@ -231,6 +232,7 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
     case GL_ALPHA_BITS: {
+        if (ctx.index_mode()) return out.integer(0, 0), true; // no RGBA bits in index mode
         // The bits of the colour buffer's format (OSMesa: 8, 16, 32 float or 5/6/5).
         const auto& info = pixel_format_info(ctx.color_format);
         return out.integer(0, info.channels[static_cast<std::size_t>(pname - GL_RED_BITS)].bits),
@@ -248,6 +250,11 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     case GL_ACCUM_CLEAR_VALUE:
         return put_color(out, ctx.clear_values.accum), true;
     case GL_INDEX_BITS:
+        return out.integer(0, ctx.index_bits), true;
+    case GL_INDEX_CLEAR_VALUE:
+        return out.value(0, ctx.clear_values.index), true;
+    case GL_INDEX_WRITEMASK:
+        return out.integer(0, ctx.state.fragment.index.write_mask), true;
     case GL_AUX_BUFFERS:
         return out.integer(0, 0), true;
     case GL_SUBPIXEL_BITS:

@@ -155,6 +155,14 @@ class Context {
     /// The effective fragment colour clamp (ARB_color_buffer_float: FIXED_ONLY clamps unless the
     /// colour buffer is floating point).
     bool clamps_fragment_color() const;
+    /// Colour-index mode (OSMESA_COLOR_INDEX): the index bits of the drawable, 0 for RGBA. Set
+    /// with set_index_mode before the first bind_drawable.
+    int index_bits = 0;
+    void set_index_mode(int bits) {
+        index_bits = bits;
+        state.fragment.index.mode = bits > 0;
+    }
+    bool index_mode() const { return index_bits > 0; }
     Framebuffer* framebuffer() { return framebuffer_.get(); }
     Renderer& renderer() { return renderer_; }
 
