@@ -29,10 +29,10 @@ ATTRIBUTES = [
      ('ARB',)),
     ('FogCoord', (None,), 'fd', 'plain', (0,), '', 'fog_coord', ('EXT',)),
     ('Index', (None,), ['s', 'i', 'f', 'd', 'ub'], 'plain', (0,), '', 'index', ()),
+    # Raster position (spec 2.13; GL 1.4 WindowPos), api_raster_pos.cpp.
+    ('RasterPos', (2, 3, 4), 'sifd', 'plain', (0, 0, 0, 1), '', 'raster_pos', ()),
+    ('WindowPos', (2, 3), 'sifd', 'plain', (0, 0, 0), '', 'window_pos', ('ARB', 'MESA')),
 ]
-# Families whose canonical command is not implemented yet stay out of the table, so they are not
-# exported and a program that needs them fails to link (docs/status.md lists them):
-# RasterPos, WindowPos.
 
 # Parameter families: glLight{f,i}[v](light, pname, params) -> api::light(light, pname, Params).
 # (base, suffixes, scalar forms?, canonical call, aliases)

@@ -5,6 +5,7 @@
 // thread count.
 
 #include "candela/framebuffer.hpp"
+#include "candela/pixel_rect.hpp"
 #include "candela/render_state.hpp"
 #include "candela/vertex_stream.hpp"
 
@@ -39,6 +40,14 @@ class Renderer {
     /// Draw `stream` as `type` primitives. Throws DrawError (and draws nothing) on invalid input.
     void draw(const RenderState& state, PrimitiveType type, const VertexStream& stream,
               Framebuffer& target);
+
+    // Pixel rectangles (candela/pixel_rect.hpp: glBitmap, glDrawPixels, glCopyPixels).
+    /// Runs the rectangle's fragments through the fragment pipeline of `state`. Throws
+    /// DrawError (and draws nothing) on invalid input.
+    void draw_pixels(const RenderState& state, const PixelRectangle& rect, Framebuffer& target);
+    /// Writes stencil indices (scissor and the front stencil write mask only).
+    void draw_stencil_pixels(const RenderState& state, const StencilRectangle& rect,
+                             Framebuffer& target);
 
   private:
     struct Impl;

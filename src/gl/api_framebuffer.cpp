@@ -2,6 +2,7 @@
 // glPixelStore (3.6.1), glFinish and glFlush.
 #include "gl/context.hpp"
 #include "gl/pixel_store.hpp"
+#include "gl/pixel_transfer.hpp"
 
 #include <GL/gl.h>
 
@@ -25,6 +26,7 @@ struct Layout {
     int components = 0;          // per pixel
     int order[4] = {0, 1, 2, 3}; // which RGBA channel goes to component i; 4 = luminance
     bool depth = false;
+    bool stencil = false; // STENCIL_INDEX (pixel transfer: shift, offset, MAP_STENCIL)
 };
 
 std::optional<Layout> layout_for(GLenum format) {
@@ -51,6 +53,8 @@ std::optional<Layout> layout_for(GLenum format) {
         return Layout{2, {4, 3, 0, 0}, false};
     case GL_DEPTH_COMPONENT:
         return Layout{1, {0, 0, 0, 0}, true};
+    case GL_STENCIL_INDEX:
+        return Layout{1, {0, 0, 0, 0}, false, true};
     default:
         return std::nullopt;
     }
@@ -116,6 +120,37 @@ void store_component(unsigned char* dst, GLenum type, float f, bool swap) {
     }
 }
 
+/// A stencil index in an integer or float component (its low bits for the narrower types).
+void store_index(unsigned char* dst, GLenum type, std::uint32_t v, bool swap) {
+    auto put = [&](const void* src, std::size_t n) {
+        const auto* s = static_cast<const unsigned char*>(src);
+        for (std::size_t i = 0; i < n; ++i) dst[i] = swap ? s[n - 1 - i] : s[i];
+    };
+    switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+        *dst = static_cast<unsigned char>(v);
+        break;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: {
+        const auto u = static_cast<GLushort>(v);
+        put(&u, 2);
+        break;
+    }
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+        put(&v, 4);
+        break;
+    case GL_FLOAT: {
+        const auto f = static_cast<GLfloat>(static_cast<GLint>(v));
+        put(&f, 4);
+        break;
+    }
+    default:
+        break;
+    }
+}
+
 } // namespace
 
 namespace candela::gl {
@@ -144,7 +179,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     if (!fb) return;
     // Buffers the drawable lacks are skipped: clearing them has no effect (spec 4.2.3).
     ClearRequest r;
-    r.color = (mask & GL_COLOR_BUFFER_BIT) != 0;
+    r.color = (mask & GL_COLOR_BUFFER_BIT) != 0 && ctx->pixels.draw_buffer != GL_NONE;
     r.depth = (mask & GL_DEPTH_BUFFER_BIT) != 0 && fb->has_depth();
     r.stencil = (mask & GL_STENCIL_BUFFER_BIT) != 0 && fb->has_stencil();
     r.accum = (mask & GL_ACCUM_BUFFER_BIT) != 0 && fb->has_accum();
@@ -267,10 +302,20 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
     if (!ctx) return;
     const auto layout = layout_for(format);
     const std::size_t size = type_size(type);
-    if (!layout || size == 0) return ctx->record_error(GL_INVALID_ENUM);
+    // COLOR_INDEX is a known format, but there are no indices to read in RGBA mode.
+    if ((!layout && format != GL_COLOR_INDEX) || size == 0)
+        return ctx->record_error(GL_INVALID_ENUM);
     if (w < 0 || h < 0) return ctx->record_error(GL_INVALID_VALUE);
+    if (!layout) return ctx->record_error(GL_INVALID_OPERATION);
     Framebuffer* fb = ctx->framebuffer();
     if (layout->depth && fb && !fb->has_depth()) return ctx->record_error(GL_INVALID_OPERATION);
+    if (layout->stencil && ctx->stencil_bits == 0) return ctx->record_error(GL_INVALID_OPERATION);
+    if (!layout->depth && !layout->stencil && ctx->pixels.read_buffer == GL_NONE)
+        return ctx->record_error(GL_INVALID_OPERATION);
+    // Pixel transfer (spec 4.3.2): scale, bias and maps for colours, shift / offset / map for
+    // stencil indices, scale and bias for depth.
+    const PixelTransfer& transfer = ctx->pixels.transfer;
+    const bool identity = color_transfer_is_identity(transfer);
     if (!fb || !pixels || w == 0 || h == 0) return;
     const PixelStoreModes& pack = ctx->pack;
     const std::size_t group = size * static_cast<std::size_t>(layout->components);
@@ -287,10 +332,17 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
             unsigned char* dst = row + static_cast<std::size_t>(i) * group;
             if (layout->depth) {
                 const double d = depth_from_fixed(fb->depth(int(wx), int(wy)), fb->depth_max());
-                store_component(dst, type, static_cast<float>(d), swap);
+                store_component(dst, type, transfer_depth(transfer, static_cast<float>(d)), swap);
                 continue;
             }
-            const Rgba c = fb->read_color(int(wx), int(wy));
+            if (layout->stencil) {
+                const std::uint32_t v =
+                    transfer_stencil(transfer, ctx->pixel_maps, fb->stencil(int(wx), int(wy)));
+                store_index(dst, type, v, swap);
+                continue;
+            }
+            Rgba c = fb->read_color(int(wx), int(wy));
+            if (!identity) c = transfer_color(transfer, ctx->pixel_maps, c);
             const float rgba[4] = {c.r, c.g, c.b, c.a};
             for (int k = 0; k < layout->components; ++k) {
                 const int ch = layout->order[k];

@@ -1,6 +1,7 @@
 // State queries (spec 6.1): glGetError, glGetString and glGet{Boolean,Integer,Float,Double}v
 // over the state this context holds. Every enable capability is queryable as its boolean.
 #include "gl/api.hpp"
+#include "gl/api_pixels.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_enums.hpp"
 #include "gl/strings.hpp"
@@ -399,6 +400,7 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     }
     (void)fb;
     if (query_fragment(ctx, pname, out)) return true;
+    if (query_pixels(ctx, pname, out)) return true; // raster position, pixel transfer, buffers
     if (const int slot = hint_slot(pname); slot >= 0)
         return out.integer(0, ctx.hints[static_cast<std::size_t>(slot)]), true;
     if (const auto enabled = is_enabled(ctx, pname)) return out.boolean(0, *enabled), true;

@@ -2,6 +2,7 @@
 // environment, coordinate generation, texture units.
 #include "gl/api.hpp"
 #include "gl/context.hpp"
+#include "gl/pixel_transfer.hpp"
 #include "gl/pixel_unpack.hpp"
 
 #include <GL/gl.h>
@@ -544,6 +545,12 @@ void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum ifmt, GLint 
             const Rgba8 p = fb->pixel(int(fx), int(fy));
             float* d = &rgba[(static_cast<std::size_t>(j) * w + i) * 4];
             d[0] = p.r / 255.0f, d[1] = p.g / 255.0f, d[2] = p.b / 255.0f, d[3] = p.a / 255.0f;
+            // Pixel transfer (spec 3.8.2: as glCopyPixels), then clamped like any texel source.
+            if (!color_transfer_is_identity(ctx->pixels.transfer)) {
+                const Rgba c = clamp01(transfer_color(ctx->pixels.transfer, ctx->pixel_maps,
+                                                      Rgba{d[0], d[1], d[2], d[3]}));
+                d[0] = c.r, d[1] = c.g, d[2] = c.b, d[3] = c.a;
+            }
         }
     const PixelStoreModes saved = ctx->unpack;
     ctx->unpack = PixelStoreModes{};

@@ -26,6 +26,7 @@ bool push_attrib(Context& ctx, GLbitfield mask) {
         for (std::size_t t = 0; t < 3; ++t)
             s.texture_bindings[u][t] = ctx.texture_units[u].bound[t];
     }
+    s.pixels = ctx.pixels;
     ctx.attrib_stack.push_back(std::move(s));
     return true;
 }
@@ -70,6 +71,12 @@ bool pop_attrib(Context& ctx) {
         ctx.current.normal = s.normal, ctx.current.tex_coord = s.tex_coord;
         ctx.current.fog_coord = s.fog_coord, ctx.current.index = s.index;
         ctx.current.edge_flag = s.edge_flag;
+        ctx.pixels.raster = s.pixels.raster;
+    }
+    if (m & GL_PIXEL_MODE_BIT) {
+        ctx.pixels.transfer = s.pixels.transfer;
+        ctx.pixels.zoom_x = s.pixels.zoom_x, ctx.pixels.zoom_y = s.pixels.zoom_y;
+        ctx.pixels.read_buffer = s.pixels.read_buffer;
     }
     if (m & GL_POINT_BIT) st.raster.point_size = s.state.raster.point_size;
     if (m & GL_LINE_BIT) st.raster.line_width = s.state.raster.line_width;
@@ -118,6 +125,7 @@ bool pop_attrib(Context& ctx) {
         st.fragment.color_mask = f.color_mask;
         st.fragment.dither = f.dither;
         ctx.clear_values.color = s.clear_color;
+        ctx.pixels.draw_buffer = s.pixels.draw_buffer;
     }
     if (m & GL_FOG_BIT) st.fragment.fog = s.state.fragment.fog;
     if (m & GL_STENCIL_BUFFER_BIT) {

@@ -4,6 +4,7 @@
 
 #include "candela/lighting.hpp"
 #include "candela/render_state.hpp"
+#include "gl/pixel_state.hpp"
 
 #include <GL/gl.h>
 
@@ -34,6 +35,7 @@ struct AttribSnapshot {
     int clear_stencil = 0;
     std::array<std::array<bool, 3>, kMaxTextureUnits> texture_enables{};
     std::array<std::array<std::shared_ptr<TextureObject>, 3>, kMaxTextureUnits> texture_bindings{};
+    PixelState pixels; // raster position, pixel transfer, zoom, draw / read buffer
 };
 
 /// Saves `mask`'s groups; false (STACK_OVERFLOW) when the stack is full.

@@ -12,6 +12,7 @@
 #include "gl/display_lists.hpp"
 #include "gl/immediate.hpp"
 #include "gl/matrix_stack.hpp"
+#include "gl/pixel_state.hpp"
 #include "gl/pixel_store.hpp"
 #include "gl/texture_objects.hpp"
 
@@ -122,6 +123,9 @@ class Context {
            clamp_read_color = GL_FIXED_ONLY; // ARB_color_buffer_float
     GLenum color_material_face = GL_FRONT_AND_BACK;
     GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+    // Pixel rectangles (gl/pixel_state.hpp): raster position, transfer, zoom, buffers, maps.
+    PixelState pixels;
+    PixelMaps pixel_maps;
 
     /// The stack glMatrixMode selects.
     MatrixStack& current_stack();

@@ -5,6 +5,7 @@
 
 #include "assembly.hpp"
 #include "fragment_program.hpp"
+#include "pixel_rect.hpp"
 #include "primitive_stage.hpp"
 #include "routines.hpp"
 #include "thread_pool.hpp"
@@ -210,6 +211,16 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
     assemble(ain, stage);
     flush();
+}
+
+// Pixel rectangles (pixel_rect.cpp) on this renderer's workers.
+void Renderer::draw_pixels(const RenderState& state, const PixelRectangle& rect,
+                           Framebuffer& target) {
+    draw_pixel_rectangle(impl_->pool, impl_->fragment, state, rect, target);
+}
+void Renderer::draw_stencil_pixels(const RenderState& state, const StencilRectangle& rect,
+                                   Framebuffer& target) {
+    draw_stencil_rectangle(impl_->pool, state, rect, target);
 }
 
 } // namespace candela

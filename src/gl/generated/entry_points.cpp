@@ -219,6 +219,78 @@ void GLAPIENTRY glIndexd(GLdouble c) { api::index(to_float(c)); }
 void GLAPIENTRY glIndexdv(const GLdouble *c) { api::index(to_float(c[0])); }
 void GLAPIENTRY glIndexub(GLubyte c) { api::index(to_float(c)); }
 void GLAPIENTRY glIndexubv(const GLubyte *c) { api::index(to_float(c[0])); }
+void GLAPIENTRY glRasterPos2s(GLshort x, GLshort y) { api::raster_pos(to_float(x), to_float(y), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2sv(const GLshort *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2i(GLint x, GLint y) { api::raster_pos(to_float(x), to_float(y), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2iv(const GLint *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2f(GLfloat x, GLfloat y) { api::raster_pos(to_float(x), to_float(y), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2fv(const GLfloat *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2d(GLdouble x, GLdouble y) { api::raster_pos(to_float(x), to_float(y), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos2dv(const GLdouble *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), 0.0f, 1.0f); }
+void GLAPIENTRY glRasterPos3s(GLshort x, GLshort y, GLshort z) { api::raster_pos(to_float(x), to_float(y), to_float(z), 1.0f); }
+void GLAPIENTRY glRasterPos3sv(const GLshort *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), 1.0f); }
+void GLAPIENTRY glRasterPos3i(GLint x, GLint y, GLint z) { api::raster_pos(to_float(x), to_float(y), to_float(z), 1.0f); }
+void GLAPIENTRY glRasterPos3iv(const GLint *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), 1.0f); }
+void GLAPIENTRY glRasterPos3f(GLfloat x, GLfloat y, GLfloat z) { api::raster_pos(to_float(x), to_float(y), to_float(z), 1.0f); }
+void GLAPIENTRY glRasterPos3fv(const GLfloat *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), 1.0f); }
+void GLAPIENTRY glRasterPos3d(GLdouble x, GLdouble y, GLdouble z) { api::raster_pos(to_float(x), to_float(y), to_float(z), 1.0f); }
+void GLAPIENTRY glRasterPos3dv(const GLdouble *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), 1.0f); }
+void GLAPIENTRY glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w) { api::raster_pos(to_float(x), to_float(y), to_float(z), to_float(w)); }
+void GLAPIENTRY glRasterPos4sv(const GLshort *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), to_float(v[3])); }
+void GLAPIENTRY glRasterPos4i(GLint x, GLint y, GLint z, GLint w) { api::raster_pos(to_float(x), to_float(y), to_float(z), to_float(w)); }
+void GLAPIENTRY glRasterPos4iv(const GLint *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), to_float(v[3])); }
+void GLAPIENTRY glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { api::raster_pos(to_float(x), to_float(y), to_float(z), to_float(w)); }
+void GLAPIENTRY glRasterPos4fv(const GLfloat *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), to_float(v[3])); }
+void GLAPIENTRY glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) { api::raster_pos(to_float(x), to_float(y), to_float(z), to_float(w)); }
+void GLAPIENTRY glRasterPos4dv(const GLdouble *v) { api::raster_pos(to_float(v[0]), to_float(v[1]), to_float(v[2]), to_float(v[3])); }
+void GLAPIENTRY glWindowPos2s(GLshort x, GLshort y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2sARB(GLshort x, GLshort y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2sMESA(GLshort x, GLshort y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2sv(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2svARB(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2svMESA(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2i(GLint x, GLint y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2iARB(GLint x, GLint y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2iMESA(GLint x, GLint y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2iv(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2ivARB(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2ivMESA(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2f(GLfloat x, GLfloat y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2fARB(GLfloat x, GLfloat y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2fMESA(GLfloat x, GLfloat y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2fv(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2fvARB(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2fvMESA(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2d(GLdouble x, GLdouble y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2dARB(GLdouble x, GLdouble y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2dMESA(GLdouble x, GLdouble y) { api::window_pos(to_float(x), to_float(y), 0.0f); }
+void GLAPIENTRY glWindowPos2dv(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2dvARB(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos2dvMESA(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), 0.0f); }
+void GLAPIENTRY glWindowPos3s(GLshort x, GLshort y, GLshort z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3sARB(GLshort x, GLshort y, GLshort z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3sMESA(GLshort x, GLshort y, GLshort z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3sv(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3svARB(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3svMESA(const GLshort *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3i(GLint x, GLint y, GLint z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3iARB(GLint x, GLint y, GLint z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3iMESA(GLint x, GLint y, GLint z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3iv(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3ivARB(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3ivMESA(const GLint *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3f(GLfloat x, GLfloat y, GLfloat z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3fMESA(GLfloat x, GLfloat y, GLfloat z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3fv(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3fvARB(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3fvMESA(const GLfloat *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3d(GLdouble x, GLdouble y, GLdouble z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3dMESA(GLdouble x, GLdouble y, GLdouble z) { api::window_pos(to_float(x), to_float(y), to_float(z)); }
+void GLAPIENTRY glWindowPos3dv(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3dvARB(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
+void GLAPIENTRY glWindowPos3dvMESA(const GLdouble *v) { api::window_pos(to_float(v[0]), to_float(v[1]), to_float(v[2])); }
 void GLAPIENTRY glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { api::rect(to_float(x1), to_float(y1), to_float(x2), to_float(y2)); }
 void GLAPIENTRY glRectsv(const GLshort *v1, const GLshort *v2) { api::rect(to_float(v1[0]), to_float(v1[1]), to_float(v2[0]), to_float(v2[1])); }
 void GLAPIENTRY glRecti(GLint x1, GLint y1, GLint x2, GLint y2) { api::rect(to_float(x1), to_float(y1), to_float(x2), to_float(y2)); }

@@ -1,0 +1,234 @@
+#include "gl/pixel_images.hpp"
+
+#include "gl/conversions.hpp"
+#include "gl/pixel_unpack.hpp"
+
+#include <GL/glext.h>
+
+#include <cstring>
+
+namespace candela::gl {
+
+namespace {
+
+bool index_format(GLenum f) {
+    return f == GL_COLOR_INDEX || f == GL_STENCIL_INDEX;
+}
+
+int components(GLenum format) {
+    switch (format) {
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+    case GL_DEPTH_COMPONENT:
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+        return 1;
+    case GL_LUMINANCE_ALPHA:
+        return 2;
+    case GL_RGB:
+    case GL_BGR:
+        return 3;
+    case GL_RGBA:
+    case GL_BGRA:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+/// Bytes of one element; packed types are one element per group.
+std::size_t element_bytes(GLenum type) {
+    switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+        return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT_5_6_5:
+    case GL_UNSIGNED_SHORT_4_4_4_4:
+    case GL_UNSIGNED_SHORT_5_5_5_1:
+        return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
+    case GL_UNSIGNED_INT_8_8_8_8:
+    case GL_UNSIGNED_INT_8_8_8_8_REV:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+bool packed(GLenum type) {
+    return type == GL_UNSIGNED_SHORT_5_6_5 || type == GL_UNSIGNED_SHORT_4_4_4_4 ||
+           type == GL_UNSIGNED_SHORT_5_5_5_1 || type == GL_UNSIGNED_INT_8_8_8_8 ||
+           type == GL_UNSIGNED_INT_8_8_8_8_REV;
+}
+
+/// Bitmap rows: l bits padded to whole bytes and to the alignment (spec eq. 3.1 with the
+/// element size 1/8).
+std::size_t bitmap_stride(const PixelStoreModes& m, int width) {
+    const std::size_t l = static_cast<std::size_t>(m.row_length > 0 ? m.row_length : width);
+    const std::size_t a = static_cast<std::size_t>(m.alignment);
+    return (l + 8 * a - 1) / (8 * a) * a;
+}
+
+template <class T>
+T read(const std::uint8_t* p, bool swap) {
+    std::uint8_t b[sizeof(T)];
+    std::memcpy(b, p, sizeof(T));
+    if (swap)
+        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
+
+/// The bits of a bitmap-typed image, 0/1 per pixel.
+void unpack_bits(const PixelStoreModes& m, int width, int height, const void* pixels,
+                 std::vector<std::uint8_t>& out) {
+    const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
+    out.assign(w * h, 0);
+    if (!pixels) return;
+    const std::size_t stride = bitmap_stride(m, width);
+    const auto* base =
+        static_cast<const std::uint8_t*>(pixels) + static_cast<std::size_t>(m.skip_rows) * stride;
+    for (std::size_t j = 0; j < h; ++j) {
+        const std::uint8_t* row = base + j * stride;
+        for (std::size_t i = 0; i < w; ++i) {
+            const std::size_t bit = static_cast<std::size_t>(m.skip_pixels) + i;
+            const std::uint8_t byte = row[bit / 8];
+            const unsigned k = static_cast<unsigned>(bit % 8);
+            out[j * w + i] =
+                static_cast<std::uint8_t>(m.lsb_first ? (byte >> k) & 1u : (byte >> (7 - k)) & 1u);
+        }
+    }
+}
+
+/// Calls f(group pointer, index) for every group of a non-bitmap single-component image.
+template <class F>
+void for_each_group(const PixelStoreModes& m, int width, int height, GLenum type,
+                    const void* pixels, F&& f) {
+    const std::size_t e = element_bytes(type);
+    const std::size_t stride = m.row_stride(width, e, e);
+    const auto* base = static_cast<const std::uint8_t*>(pixels) + m.start_offset(width, e, e);
+    const auto w = static_cast<std::size_t>(width);
+    for (std::size_t j = 0; j < static_cast<std::size_t>(height); ++j)
+        for (std::size_t i = 0; i < w; ++i) f(base + j * stride + i * e, j * w + i);
+}
+
+} // namespace
+
+GLenum check_draw_pixels_format(GLenum format, GLenum type) {
+    if (components(format) == 0) return GL_INVALID_ENUM;
+    if (type == GL_BITMAP) return index_format(format) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (element_bytes(type) == 0) return GL_INVALID_ENUM;
+    if (index_format(format) || format == GL_DEPTH_COMPONENT)
+        return packed(type) ? GL_INVALID_OPERATION : GL_NO_ERROR;
+    return check_unpack_format(format, type);
+}
+
+std::size_t client_image_bytes(const PixelStoreModes& m, int width, int height, GLenum format,
+                               GLenum type) {
+    if (width <= 0 || height <= 0) return 0;
+    const auto h = static_cast<std::size_t>(height);
+    if (type == GL_BITMAP) {
+        const std::size_t stride = bitmap_stride(m, width);
+        const std::size_t last_bits = static_cast<std::size_t>(m.skip_pixels + width);
+        return (static_cast<std::size_t>(m.skip_rows) + h - 1) * stride + (last_bits + 7) / 8;
+    }
+    const std::size_t e = element_bytes(type);
+    const int n = components(format);
+    if (e == 0 || n == 0) return 0;
+    const std::size_t group = packed(type) ? e : e * static_cast<std::size_t>(n);
+    const std::size_t stride = m.row_stride(width, group, e);
+    return (static_cast<std::size_t>(m.skip_rows) + h - 1) * stride +
+           static_cast<std::size_t>(m.skip_pixels + width) * group;
+}
+
+void unpack_indices(const PixelStoreModes& m, int width, int height, GLenum type,
+                    const void* pixels, std::vector<std::int64_t>& out) {
+    const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    out.assign(n, 0);
+    if (!pixels) return;
+    if (type == GL_BITMAP) {
+        std::vector<std::uint8_t> bits;
+        unpack_bits(m, width, height, pixels, bits);
+        for (std::size_t i = 0; i < n; ++i) out[i] = bits[i];
+        return;
+    }
+    const bool swap = m.swap_bytes;
+    for_each_group(m, width, height, type, pixels, [&](const std::uint8_t* p, std::size_t k) {
+        switch (type) {
+        case GL_UNSIGNED_BYTE:
+            out[k] = *p;
+            break;
+        case GL_BYTE:
+            out[k] = static_cast<GLbyte>(*p);
+            break;
+        case GL_UNSIGNED_SHORT:
+            out[k] = read<GLushort>(p, swap);
+            break;
+        case GL_SHORT:
+            out[k] = read<GLshort>(p, swap);
+            break;
+        case GL_UNSIGNED_INT:
+            out[k] = read<GLuint>(p, swap);
+            break;
+        case GL_INT:
+            out[k] = read<GLint>(p, swap);
+            break;
+        case GL_FLOAT: {
+            const float f = read<GLfloat>(p, swap);
+            out[k] = f > -9e18f && f < 9e18f ? static_cast<std::int64_t>(f) : 0; // NaN: 0
+            break;
+        }
+        default:
+            break;
+        }
+    });
+}
+
+void unpack_depths(const PixelStoreModes& m, int width, int height, GLenum type, const void* pixels,
+                   std::vector<float>& out) {
+    out.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
+    if (!pixels) return;
+    const bool swap = m.swap_bytes;
+    for_each_group(m, width, height, type, pixels, [&](const std::uint8_t* p, std::size_t k) {
+        switch (type) {
+        case GL_UNSIGNED_BYTE:
+            out[k] = to_color(*p);
+            break;
+        case GL_BYTE:
+            out[k] = to_color(static_cast<GLbyte>(*p));
+            break;
+        case GL_UNSIGNED_SHORT:
+            out[k] = to_color(read<GLushort>(p, swap));
+            break;
+        case GL_SHORT:
+            out[k] = to_color(read<GLshort>(p, swap));
+            break;
+        case GL_UNSIGNED_INT:
+            out[k] = to_color(read<GLuint>(p, swap));
+            break;
+        case GL_INT:
+            out[k] = to_color(read<GLint>(p, swap));
+            break;
+        case GL_FLOAT:
+            out[k] = read<GLfloat>(p, swap);
+            break;
+        default:
+            break;
+        }
+    });
+}
+
+void unpack_bitmap(const PixelStoreModes& m, int width, int height, const void* pixels,
+                   std::vector<std::uint8_t>& out) {
+    unpack_bits(m, width, height, pixels, out);
+}
+
+} // namespace candela::gl
