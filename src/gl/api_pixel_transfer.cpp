@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace candela;
@@ -79,6 +80,8 @@ void pixel_map(Context& ctx, GLenum map, GLsizei size, const std::vector<float>&
     if (size < 1 || size > kMaxPixelMapTable) return ctx.record_error(GL_INVALID_VALUE);
     if (id < 0) return ctx.record_error(GL_INVALID_ENUM);
     if (indexed_by_index(id) && !std::has_single_bit(static_cast<unsigned>(size)))
+        return ctx.record_error(GL_INVALID_VALUE);
+    if (values.size() != static_cast<std::size_t>(size)) // a null pointer: no values to read
         return ctx.record_error(GL_INVALID_VALUE);
     std::vector<float>& m = ctx.pixel_maps.maps[static_cast<std::size_t>(id)];
     m.assign(values.begin(), values.end());

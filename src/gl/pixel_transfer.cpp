@@ -8,7 +8,8 @@ namespace candela::gl {
 namespace {
 
 float lookup_color(const std::vector<float>& map, float c) {
-    const float k = std::clamp(c, 0.0f, 1.0f) * static_cast<float>(map.size() - 1);
+    const float k =
+        (std::isnan(c) ? 0.0f : std::clamp(c, 0.0f, 1.0f)) * static_cast<float>(map.size() - 1);
     return map[static_cast<std::size_t>(std::lround(k))];
 }
 
@@ -29,8 +30,11 @@ Rgba transfer_color(const PixelTransfer& t, const PixelMaps& maps, Rgba c) {
 
 std::int64_t shift_index(const PixelTransfer& t, std::int64_t index) {
     const int s = std::clamp(t.index_shift, -62, 62);
-    const std::int64_t shifted = s >= 0 ? index * (std::int64_t{1} << s) : index >> (-s);
-    return shifted + t.index_offset;
+    // Two's complement arithmetic (wrapping, never undefined): only the low bits are used.
+    const auto u = static_cast<std::uint64_t>(index);
+    const std::uint64_t shifted =
+        s >= 0 ? u << s : static_cast<std::uint64_t>(index >> (-s)); // arithmetic right shift
+    return static_cast<std::int64_t>(shifted + static_cast<std::uint64_t>(t.index_offset));
 }
 
 Rgba index_to_rgba(const PixelTransfer& t, const PixelMaps& maps, std::int64_t index) {

@@ -503,6 +503,58 @@ TEST_F(GlPixels, AnErrorChangesNothing) {
     EXPECT_EQ(size, 2);
 }
 
+TEST_F(GlPixels, NanAndHugeValuesNeitherCrashNorHang) {
+    const float nan = std::nanf("");
+    const float img[8] = {nan, INFINITY, -INFINITY, nan, 1e30f, -1e30f, 0.5f, nan};
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    glPixelTransferf(GL_RED_SCALE, nan);
+    glPixelTransferi(GL_INDEX_SHIFT, 1000);
+    glPixelTransferi(GL_INDEX_OFFSET, 2147483647);
+    glPixelZoom(nan, 1e30f);
+    glWindowPos2f(nan, 1e30f);
+    glDrawPixels(2, 1, GL_RGBA, GL_FLOAT, img);
+    glPixelZoom(1, 1);
+    glWindowPos2i(0, 0);
+    glDrawPixels(2, 1, GL_RGBA, GL_FLOAT, img);
+    glDrawPixels(8, 1, GL_COLOR_INDEX, GL_FLOAT, img);
+    glCopyPixels(0, 0, kWidth, kHeight, GL_COLOR);
+    const float map[2] = {nan, 2.0f};
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, map);
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 2, map);
+    glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 4, nullptr); // no values: rejected, nothing changes
+    EXPECT_EQ(glGetError(), GL_INVALID_VALUE);
+    GLint size = 0;
+    glGetIntegerv(GL_PIXEL_MAP_G_TO_G_SIZE, &size);
+    EXPECT_EQ(size, 1);
+    float back[2] = {-1, -1};
+    glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, back);
+    EXPECT_EQ(back[0], 0.0f); // NaN stored as 0
+    EXPECT_EQ(back[1], 1.0f); // clamped
+    glDrawPixels(2, 1, GL_RGBA, GL_FLOAT, img);
+    glRasterPos4f(nan, 0, 0, 1);
+    GLint valid = 1;
+    glGetIntegerv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+    EXPECT_EQ(valid, 0);
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+}
+
+TEST_F(GlPixels, DrawnPixelsAreTexturedWithTheRasterTexCoords) {
+    clear_to(0, 0, 0, 0);
+    // A 2x1 texture, nearest: s = 0.75 picks texel 1.
+    const GLubyte tex[8] = {255, 0, 0, 255, 0, 0, 255, 255};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glTexCoord2f(0.75f, 0.5f);
+    glRasterPos2f(0, 0);
+    const GLubyte grey[4] = {128, 128, 128, 255};
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+    EXPECT_EQ(read(4, 3), (Px{0, 0, 128, 255}));
+}
+
 // --- glGet round trips ---------------------------------------------------------------------------
 
 TEST_F(GlPixels, TransferValuesAndMapsRoundTrip) {

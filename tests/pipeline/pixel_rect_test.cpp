@@ -75,7 +75,8 @@ TEST(DrawPixels, MatchesThePerStageFunctions) {
     s.fragment.alpha_test.func = CompareFunc::Greater;
     s.fragment.alpha_test.set_ref(0.3f);
     s.fragment.blend.enabled = true;
-    s.fragment.blend.src_rgb = BlendFactor::SrcAlpha, s.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
+    s.fragment.blend.src_rgb = BlendFactor::SrcAlpha,
+    s.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
     s.fragment.blend.src_alpha = BlendFactor::One, s.fragment.blend.dst_alpha = BlendFactor::Zero;
     s.fragment.color_mask.b = false;
     PixelRectangle r;
@@ -142,7 +143,8 @@ TEST(DrawPixels, TheImageDoesNotDependOnTheThreadCount) {
         img[i] = {float(i % 57) / 56.0f, float(i / 57) / 40.0f, float(i % 7) / 6.0f, 0.6f};
     RenderState s;
     s.fragment.blend.enabled = true;
-    s.fragment.blend.src_rgb = BlendFactor::SrcAlpha, s.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
+    s.fragment.blend.src_rgb = BlendFactor::SrcAlpha,
+    s.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
     s.scissor.enabled = true;
     s.scissor.rect = {3, 5, 280, 150};
     PixelRectangle r;
