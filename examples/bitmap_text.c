@@ -1,8 +1,9 @@
 /* bitmap_text: the GL 1.x way of drawing text, a hand-made 5x7 bitmap font in display lists
- * (glBitmap advancing the raster position, glListBase + glCallLists per string), over a lit
- * depth-tested scene: labels placed with glRasterPos in eye space (lit raster colour, the raster
- * position's depth tested against the scene), one label clipped away (invalid raster position), and
- * a row written with glWindowPos and LSB-first bitmaps. */
+ * (glBitmap advancing the raster position, glListBase + glCallLists per string), over a
+ * depth-tested scene: labels placed with glRasterPos in eye space (one lit raster colour, one
+ * label behind a wall where the raster position's depth fails the depth test), one label
+ * clipped away (invalid raster position: nothing drawn), and rows written with glWindowPos, one
+ * with an LSB-first font, one running off the window's edge. */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
