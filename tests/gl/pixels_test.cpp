@@ -227,6 +227,43 @@ TEST_F(GlPixels, ColorIndexPixelsDrawThroughTheIndexToRgbaMaps) {
     EXPECT_EQ(read(2, 0), (Px{51, 26, 128, 255}));
 }
 
+TEST_F(GlPixels, DrawPixelsTakesEveryFormatAndType) {
+    clear_to(0, 0, 0, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const GLubyte bgra[4] = {10, 20, 30, 40};
+    glWindowPos2i(0, 0);
+    glDrawPixels(1, 1, GL_BGRA, GL_UNSIGNED_BYTE, bgra);
+    EXPECT_EQ(read(0, 0), (Px{30, 20, 10, 40}));
+    const GLushort la[2] = {65535, 13107}; // L = 1, A = 0.2
+    glWindowPos2i(1, 0);
+    glDrawPixels(1, 1, GL_LUMINANCE_ALPHA, GL_UNSIGNED_SHORT, la);
+    EXPECT_EQ(read(1, 0), (Px{255, 255, 255, 51}));
+    const GLushort rgb565 = (31u << 11) | (21u << 5) | 3u; // 1, 21/63, 3/31
+    glWindowPos2i(2, 0);
+    glDrawPixels(1, 1, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &rgb565);
+    EXPECT_EQ(read(2, 0), (Px{255, 85, 25, 255}));
+    const GLbyte green[1] = {-128}; // signed: (2c+1)/255 = -1, clamped to 0
+    const GLbyte green2[1] = {127};
+    glWindowPos2i(3, 0);
+    glDrawPixels(1, 1, GL_GREEN, GL_BYTE, green);
+    EXPECT_EQ(read(3, 0), (Px{0, 0, 0, 255}));
+    glDrawPixels(1, 1, GL_GREEN, GL_BYTE, green2);
+    EXPECT_EQ(read(3, 0), (Px{0, 255, 0, 255}));
+    const GLuint rev = 0x80402010u; // 8_8_8_8_REV: R in the low byte
+    glWindowPos2i(4, 0);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, &rev);
+    EXPECT_EQ(read(4, 0), (Px{16, 32, 64, 128}));
+    // Colour indices as bits: 0 and 1 through I_TO_R = {0.2, 0.8}.
+    const float i_to_r[2] = {0.2f, 0.8f};
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, i_to_r);
+    const GLubyte bits[1] = {0x40}; // MSB first: 0, 1
+    glWindowPos2i(5, 1);
+    glDrawPixels(2, 1, GL_COLOR_INDEX, GL_BITMAP, bits);
+    EXPECT_EQ(read(5, 1)[0], 51);
+    EXPECT_EQ(read(6, 1)[0], 204);
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+}
+
 TEST_F(GlPixels, DrawPixelsZoomReplicatesAndNegativeZoomMirrors) {
     clear_to(0, 0, 0, 0);
     const GLubyte img[2 * 3] = {255, 0, 0, 0, 255, 0}; // red, green
