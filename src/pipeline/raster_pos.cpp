@@ -32,6 +32,9 @@ RasterPosition transform_raster_position(const RenderState& state_in, const Rast
         key.shade = static_cast<std::uint64_t>(ShadeModel::Smooth);
     key.two_sided = 0;
     key.fog_per_vertex = 0;
+    // Only the vertex layout is used; without the colour sum the raster layout of eight units
+    // stays within kMaxRasterAttrs (the vertex stage writes the secondary colour regardless).
+    key.color_sum = 0;
     if (state.fog_coord.source != FogCoordSource::FogCoordinate)
         key.fog_source = static_cast<std::uint64_t>(FogCoordSource::EyeRadial);
     const Layouts layouts = make_layouts(state, key);
