@@ -6,6 +6,7 @@
 
 #include "candela/feedback.hpp"
 #include "candela/framebuffer.hpp"
+#include "candela/pixel_rect.hpp"
 #include "candela/render_state.hpp"
 #include "candela/vertex_stream.hpp"
 
@@ -46,6 +47,13 @@ class Renderer {
     /// surviving primitives to `out` instead of rasterizing. Throws DrawError like draw().
     void feedback(const RenderState& state, PrimitiveType type, const VertexStream& stream,
                   int width, int height, FeedbackOutput& out);
+    // Pixel rectangles (candela/pixel_rect.hpp: glBitmap, glDrawPixels, glCopyPixels).
+    /// Runs the rectangle's fragments through the fragment pipeline of `state`. Throws
+    /// DrawError (and draws nothing) on invalid input.
+    void draw_pixels(const RenderState& state, const PixelRectangle& rect, Framebuffer& target);
+    /// Writes stencil indices (scissor and the front stencil write mask only).
+    void draw_stencil_pixels(const RenderState& state, const StencilRectangle& rect,
+                             Framebuffer& target);
 
   private:
     struct Impl;

@@ -28,6 +28,7 @@ bool push_attrib(Context& ctx, GLbitfield mask) {
             s.texture_bindings[u][t] = ctx.texture_units[u].bound[t];
     }
     s.eval = ctx.eval.attrib;
+    s.pixels = ctx.pixels;
     ctx.attrib_stack.push_back(std::move(s));
     return true;
 }
@@ -73,6 +74,12 @@ bool pop_attrib(Context& ctx) {
         ctx.current.normal = s.normal, ctx.current.tex_coord = s.tex_coord;
         ctx.current.fog_coord = s.fog_coord, ctx.current.index = s.index;
         ctx.current.edge_flag = s.edge_flag;
+        ctx.pixels.raster = s.pixels.raster;
+    }
+    if (m & GL_PIXEL_MODE_BIT) {
+        ctx.pixels.transfer = s.pixels.transfer;
+        ctx.pixels.zoom_x = s.pixels.zoom_x, ctx.pixels.zoom_y = s.pixels.zoom_y;
+        ctx.pixels.read_buffer = s.pixels.read_buffer;
     }
     if (m & GL_POINT_BIT) st.raster.point_size = s.state.raster.point_size;
     if (m & GL_LINE_BIT) st.raster.line_width = s.state.raster.line_width;
@@ -129,6 +136,7 @@ bool pop_attrib(Context& ctx) {
         st.fragment.index.logic_op_enabled = f.index.logic_op_enabled; // colour-index mode
         st.fragment.index.write_mask = f.index.write_mask;
         ctx.clear_values.index = s.clear_index;
+        ctx.pixels.draw_buffer = s.pixels.draw_buffer;
     }
     if (m & GL_FOG_BIT) st.fragment.fog = s.state.fragment.fog;
     if (m & GL_STENCIL_BUFFER_BIT) {

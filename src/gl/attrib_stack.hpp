@@ -5,6 +5,7 @@
 #include "candela/lighting.hpp"
 #include "candela/render_state.hpp"
 #include "gl/evaluators.hpp"
+#include "gl/pixel_state.hpp"
 
 #include <GL/gl.h>
 
@@ -36,7 +37,8 @@ struct AttribSnapshot {
     float clear_index = 0;
     std::array<std::array<bool, 3>, kMaxTextureUnits> texture_enables{};
     std::array<std::array<std::shared_ptr<TextureObject>, 3>, kMaxTextureUnits> texture_bindings{};
-    EvalAttrib eval; // EVAL_BIT: evaluator enables, AUTO_NORMAL, grids
+    EvalAttrib eval;   // EVAL_BIT: evaluator enables, AUTO_NORMAL, grids
+    PixelState pixels; // raster position, pixel transfer, zoom, draw / read buffer
 };
 
 /// Saves `mask`'s groups; false (STACK_OVERFLOW) when the stack is full.

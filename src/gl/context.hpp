@@ -14,6 +14,7 @@
 #include "gl/feedback_select.hpp"
 #include "gl/immediate.hpp"
 #include "gl/matrix_stack.hpp"
+#include "gl/pixel_state.hpp"
 #include "gl/pixel_store.hpp"
 #include "gl/texture_objects.hpp"
 
@@ -128,6 +129,9 @@ class Context {
     Evaluators eval; // glMap1/glMap2 maps, glMapGrid grids, MAP*/AUTO_NORMAL enables
     // --- feedback and selection (spec 5.2, 5.3) ------------------------------------------
     RenderModeState render_mode; // glRenderMode, selection and feedback buffers, name stack
+    // Pixel rectangles (gl/pixel_state.hpp): raster position, transfer, zoom, buffers, maps.
+    PixelState pixels;
+    PixelMaps pixel_maps;
 
     /// The stack glMatrixMode selects.
     MatrixStack& current_stack();
