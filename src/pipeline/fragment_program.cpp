@@ -102,17 +102,19 @@ void texture_stage(FragmentQuad& q, const DrawContext& ctx) {
             str[l] = {q.attr[at.attr][l] * inv, q.attr[at.attr + 1][l] * inv,
                       q.attr[at.attr + 2][l] * inv};
         }
-        for (int l = 0; l < 4; ++l) {
-            if (!alive(q, l)) continue;
-            const Vec3 dx = str[l | 1] - str[l & ~1], dy = str[l | 2] - str[l & ~2];
-            texels[l][at.unit] =
-                sample(*at.texture, str[l], TexCoordDerivatives{dx, dy}, at.lod_bias);
-        }
+        Rgba lane_texels[4];
+        at.sampler.sample_quad(str, q.mask, lane_texels); // texture/fast_sampler.hpp
+        for (int l = 0; l < 4; ++l)
+            if (alive(q, l)) texels[l][at.unit] = lane_texels[l];
     }
     const std::span<const ResolvedTexUnit> units(p.units.data(),
                                                  static_cast<std::size_t>(p.unit_count));
     for (int l = 0; l < 4; ++l) {
         if (!alive(q, l)) continue;
+        if (p.fast_env.prepared()) {
+            set_lane_color(q, l, p.fast_env.apply(texels[l], lane_color(q, l)));
+            continue;
+        }
         const Rgba c = apply_texture_env(
             units, std::span<const Rgba>(texels[l], static_cast<std::size_t>(p.unit_count)),
             lane_color(q, l));
@@ -302,7 +304,8 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
         if (!state.samples_texture(u) || raster.tex[u] < 0) continue;
         const Texture* t = f.textures[u].texture.get();
         p.active[static_cast<std::size_t>(p.active_count++)] = {
-            t, static_cast<int>(u), raster.tex[u], f.textures[u].lod_bias};
+            t, static_cast<int>(u), raster.tex[u], f.textures[u].lod_bias,
+            FastSampler(*t, f.textures[u].lod_bias)};
         p.unit_count = static_cast<int>(u) + 1;
     }
     try {
@@ -317,6 +320,8 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     } catch (const FragmentStateError& e) {
         throw DrawError(std::string("draw: texture environment: ") + e.what());
     }
+    p.fast_env = FastTexEnv(std::span<const ResolvedTexUnit>(
+        p.units.data(), static_cast<std::size_t>(p.unit_count))); // texturing fast path
 
     // Fog: FogState::source mirrors fog_coord.source (the vertex stage computes the coordinate).
     p.fog = f.fog;

@@ -15,6 +15,8 @@
 #include "candela/framebuffer.hpp"
 #include "candela/render_state.hpp"
 #include "fragment.hpp"
+#include "pipeline/fragment/fast_texture_env.hpp"
+#include "pipeline/texture/fast_sampler.hpp"
 
 #include <array>
 
@@ -25,6 +27,7 @@ struct ActiveTexture {
     int unit = 0;
     int attr = -1; // first raster attribute of the unit's (s, t, r, q)
     float lod_bias = 0.0f;
+    FastSampler sampler; // texturing fast path: prepared per draw (reference when not covered)
 };
 
 inline constexpr int kMaxFragmentStages = 10;
@@ -35,6 +38,7 @@ struct FragmentProgram {
     std::array<ActiveTexture, kMaxTextureUnits> active{};
     int unit_count = 0; // the environment chain runs over units [0, unit_count)
     std::array<ResolvedTexUnit, kMaxTextureUnits> units{};
+    FastTexEnv fast_env; // texturing fast path: the chain specialized (apply_texture_env if not)
     // Fog, alpha test.
     FogState fog;
     AlphaTestState alpha;

@@ -1,0 +1,44 @@
+#pragma once
+// The texture environment chain specialized per draw for the common legacy setups (the fast
+// path of apply_texture_env, bit-identical to it).
+//
+// A unit qualifies when its resolved combiner is REPLACE or MODULATE for both RGB and alpha, reads
+// only TEXTURE and PREVIOUS with the plain operands (SRC_COLOR / SRC_ALPHA), at scale 1: that is
+// every legacy REPLACE and MODULATE reduction, for every base format. combine() then computes
+// saturate(1 * a0) or saturate(1 * (a0 * a1)) per channel, which is what this evaluates (1 * x
+// is x exactly). A chain with any other enabled unit is not prepared and the caller runs
+// apply_texture_env.
+
+#include "candela/texture_env.hpp"
+
+#include <array>
+#include <span>
+
+namespace candela {
+
+class FastTexEnv {
+  public:
+    FastTexEnv() = default;
+    explicit FastTexEnv(std::span<const ResolvedTexUnit> units);
+
+    bool prepared() const { return prepared_; }
+
+    /// The chain's result for unit texels `texels` (indexed by unit) and the primary colour.
+    /// Only valid when prepared().
+    Rgba apply(const Rgba* texels, Rgba primary) const;
+
+    struct Unit {
+        int index = 0;             // the texture unit
+        bool rgb_modulate = false; // else REPLACE
+        bool alpha_modulate = false;
+        bool rgb_src_texture[2] = {true, true}; // source of argument 0 / 1: TEXTURE, else PREVIOUS
+        bool alpha_src_texture[2] = {true, true};
+    };
+
+  private:
+    bool prepared_ = false;
+    int count_ = 0; // enabled units, in order
+    std::array<Unit, kMaxTextureUnits> units_{};
+};
+
+} // namespace candela
