@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace candela {
 
@@ -61,13 +63,84 @@ void wrap_pair(double fi, int size, int mask, int& i0, int& i1) {
     }
 }
 
-Rgba lerp(const Rgba& a, const Rgba& b, float t) {
-    return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b),
-            a.a + t * (b.a - a.a)};
+// The reference's per-channel lerp a + t * (b - a) on four lanes at once: the same IEEE
+// operations per channel, so the same bits (GCC / Clang vector extension).
+using Lanes = FastSampler::Lanes;
+static_assert(sizeof(Rgba) == sizeof(Lanes));
+
+Lanes load(const Rgba& c) {
+    Lanes v;
+    std::memcpy(&v, &c, sizeof v);
+    return v;
+}
+Rgba store(Lanes v) {
+    return {v[0], v[1], v[2], v[3]};
+}
+Lanes lerp(Lanes a, Lanes b, float t) {
+    const Lanes tt = {t, t, t, t};
+    return a + tt * (b - a);
+}
+
+// One axis of a LINEAR lookup: the texel indices of floor(u) and floor(u) + 1 and frac(u).
+// While |u| < kIntegerRange floor is taken in integers (exact: the same value as std::floor).
+template <bool Repeat>
+float linear_axis(double u, int size, int mask, int& i0, int& i1) {
+    if (std::fabs(u) < kIntegerRange) {
+        long long k = static_cast<long long>(u);
+        if (static_cast<double>(k) > u) --k;
+        const auto frac = static_cast<float>(u - static_cast<double>(k));
+        if constexpr (Repeat) {
+            i0 = repeat_index(k, size, mask);
+            i1 = i0 + 1 == size ? 0 : i0 + 1;
+        } else {
+            const long long last = size - 1;
+            i0 = static_cast<int>(std::clamp(k, 0LL, last));
+            i1 = static_cast<int>(std::clamp(k + 1, 0LL, last));
+        }
+        return frac;
+    }
+    const double fu = std::floor(u);
+    wrap_pair<Repeat>(fu, size, mask, i0, i1);
+    return static_cast<float>(u - fu);
+}
+
+// One axis of a NEAREST lookup: the wrapped index of floor(u).
+template <bool Repeat>
+int nearest_axis(double u, int size, int mask) {
+    if (std::fabs(u) < kIntegerRange) {
+        long long k = static_cast<long long>(u);
+        if (static_cast<double>(k) > u) --k;
+        if constexpr (Repeat) return repeat_index(k, size, mask);
+        return static_cast<int>(std::clamp(k, 0LL, static_cast<long long>(size - 1)));
+    }
+    return wrap_one<Repeat>(std::floor(u), size, mask);
 }
 
 bool fast_wrap(WrapMode m) {
     return m == WrapMode::Repeat || m == WrapMode::ClampToEdge;
+}
+
+// One level, one filter (the reference's sample_nearest / sample_linear for dims 2).
+template <bool RepeatS, bool RepeatT>
+Lanes level_lanes(const FastSampler::Level& img, bool linear, float s, float t) {
+    const auto texel = [&img](int i, int j) {
+        return load(img.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(img.width) +
+                               static_cast<std::size_t>(i)]);
+    };
+    if (!linear) {
+        const double u = coordinate(s) * img.width;
+        const double v = coordinate(t) * img.height;
+        return texel(nearest_axis<RepeatS>(u, img.width, img.mask_w),
+                     nearest_axis<RepeatT>(v, img.height, img.mask_h));
+    }
+    int i0, i1, j0, j1;
+    const float alpha =
+        linear_axis<RepeatS>(coordinate(s) * img.width - 0.5, img.width, img.mask_w, i0, i1);
+    const float beta =
+        linear_axis<RepeatT>(coordinate(t) * img.height - 0.5, img.height, img.mask_h, j0, j1);
+    const Lanes bottom = lerp(texel(i0, j0), texel(i1, j0), alpha);
+    const Lanes top = lerp(texel(i0, j1), texel(i1, j1), alpha);
+    return lerp(bottom, top, beta);
 }
 
 } // namespace
@@ -103,6 +176,8 @@ FastSampler::FastSampler(const Texture& texture, float unit_bias)
     switch_over_ = mag_min_switch_over(p);
     min_filter_ = p.min_filter;
     mag_linear_ = p.mag_filter == MagFilter::Linear;
+    mag_is_min_ = (min_filter_ == MinFilter::Linear && mag_linear_) ||
+                  (min_filter_ == MinFilter::Nearest && !mag_linear_);
     const bool rs = p.wrap_s == WrapMode::Repeat, rt = p.wrap_t == WrapMode::Repeat;
     fn_ = rs ? (rt ? &prepared_quad<true, true> : &prepared_quad<true, false>)
              : (rt ? &prepared_quad<false, true> : &prepared_quad<false, false>);
@@ -120,82 +195,74 @@ void FastSampler::reference_quad(const FastSampler& s, const Vec3 (&str)[4], uns
 template <bool RepeatS, bool RepeatT>
 void FastSampler::prepared_quad(const FastSampler& s, const Vec3 (&str)[4], unsigned mask,
                                 Rgba (&out)[4]) {
+    const Level& base = s.levels_[static_cast<std::size_t>(s.base_)];
+    if (s.mag_is_min_) { // one filter at level_base whatever lambda is: skip it
+        for (int l = 0; l < 4; ++l)
+            if ((mask >> l) & 1u)
+                out[l] =
+                    store(level_lanes<RepeatS, RepeatT>(base, s.mag_linear_, str[l].x, str[l].y));
+        return;
+    }
+    // Lane l's derivatives are its row's x difference and its column's y difference (the
+    // reference's str[l | 1] - str[l & ~1] and str[l | 2] - str[l & ~2]), so the quad has only
+    // four distinct |d(u,v)| lengths: each is computed once, with the reference's expression.
+    const auto length = [&s](Vec3 d) { return std::hypot(d.x * s.base_w_, d.y * s.base_h_); };
+    double row[2] = {0, 0}, column[2] = {0, 0};
+    if (mask & 0x3u) row[0] = length(str[1] - str[0]);
+    if (mask & 0xCu) row[1] = length(str[3] - str[2]);
+    if (mask & 0x5u) column[0] = length(str[2] - str[0]);
+    if (mask & 0xAu) column[1] = length(str[3] - str[1]);
+    double last_rho = std::numeric_limits<double>::quiet_NaN();
+    float last_lambda = 0.0f;
     for (int l = 0; l < 4; ++l) {
         if (!((mask >> l) & 1u)) continue;
-        const Vec3 dx = str[l | 1] - str[l & ~1], dy = str[l | 2] - str[l & ~2];
-        out[l] = s.sample_one<RepeatS, RepeatT>(str[l], dx, dy);
+        const double rho = std::max(row[l >> 1], column[l & 1]);
+        if (!(rho == last_rho)) { // equal rho, equal log2 (NaN never compares equal)
+            last_rho = rho;
+            last_lambda = static_cast<float>(std::log2(rho));
+        }
+        out[l] = store(s.at_lambda<RepeatS, RepeatT>(last_lambda, str[l].x, str[l].y));
     }
 }
 
 template <bool RepeatS, bool RepeatT>
-Rgba FastSampler::at_level(int level, bool linear, float s, float t) const {
-    const Level& img = levels_[static_cast<std::size_t>(level)];
-    const auto texel = [&img](int i, int j) -> const Rgba& {
-        return img.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(img.width) +
-                          static_cast<std::size_t>(i)];
+FastSampler::Lanes FastSampler::at_lambda(float lambda_base, float s, float t) const {
+    const auto at = [&](int level, bool linear) {
+        return level_lanes<RepeatS, RepeatT>(levels_[static_cast<std::size_t>(level)], linear, s,
+                                             t);
     };
-    if (!linear) {
-        const double u = coordinate(s) * img.width;
-        const double v = coordinate(t) * img.height;
-        return texel(wrap_one<RepeatS>(std::floor(u), img.width, img.mask_w),
-                     wrap_one<RepeatT>(std::floor(v), img.height, img.mask_h));
-    }
-    const double u = coordinate(s) * img.width - 0.5;
-    const double fu = std::floor(u);
-    const auto alpha = static_cast<float>(u - fu);
-    int i0, i1, j0, j1;
-    wrap_pair<RepeatS>(fu, img.width, img.mask_w, i0, i1);
-    const double v = coordinate(t) * img.height - 0.5;
-    const double fv = std::floor(v);
-    const auto beta = static_cast<float>(v - fv);
-    wrap_pair<RepeatT>(fv, img.height, img.mask_h, j0, j1);
-    const Rgba bottom = lerp(texel(i0, j0), texel(i1, j0), alpha);
-    const Rgba top = lerp(texel(i0, j1), texel(i1, j1), alpha);
-    return lerp(bottom, top, beta);
-}
-
-template <bool RepeatS, bool RepeatT>
-Rgba FastSampler::sample_one(Vec3 str, Vec3 dx, Vec3 dy) const {
-    const float s = str.x, t = str.y;
-    // Without mipmaps and with one filter for both, lambda chooses nothing: skip it.
-    const bool mag_is_min = (min_filter_ == MinFilter::Linear && mag_linear_) ||
-                            (min_filter_ == MinFilter::Nearest && !mag_linear_);
-    if (mag_is_min) return at_level<RepeatS, RepeatT>(base_, mag_linear_, s, t);
-
-    // lod_from_derivatives (2D) and final_lod.
-    const double rho = std::max(std::hypot(dx.x * base_w_, dx.y * base_h_),
-                                std::hypot(dy.x * base_w_, dy.y * base_h_));
-    float lambda_base = static_cast<float>(std::log2(rho));
+    // final_lod.
     if (std::isnan(lambda_base)) lambda_base = 0.0f;
     const float lambda_f = lambda_base + bias_;
     const double lambda = std::min(std::max(lambda_f, min_lod_), max_lod_);
 
-    if (lambda <= switch_over_) return at_level<RepeatS, RepeatT>(base_, mag_linear_, s, t);
+    if (lambda <= switch_over_) return at(base_, mag_linear_);
     switch (min_filter_) {
     case MinFilter::Nearest:
-        return at_level<RepeatS, RepeatT>(base_, false, s, t);
+        return at(base_, false);
     case MinFilter::Linear:
-        return at_level<RepeatS, RepeatT>(base_, true, s, t);
+        return at(base_, true);
     case MinFilter::NearestMipmapNearest:
     case MinFilter::LinearMipmapNearest: {
+        // eq. 3.27: the level nearest to lambda, ties toward the finer level.
         int d = q_;
         if (lambda <= 0.5)
             d = base_;
         else if (base_ + lambda <= q_ + 0.5)
             d = base_ + static_cast<int>(std::ceil(lambda + 0.5)) - 1;
-        return at_level<RepeatS, RepeatT>(d, min_filter_ == MinFilter::LinearMipmapNearest, s, t);
+        return at(d, min_filter_ == MinFilter::LinearMipmapNearest);
     }
     case MinFilter::NearestMipmapLinear:
     case MinFilter::LinearMipmapLinear: {
+        // eq. 3.28 - 3.29.
         const bool linear = min_filter_ == MinFilter::LinearMipmapLinear;
-        if (base_ + lambda >= q_) return at_level<RepeatS, RepeatT>(q_, linear, s, t);
+        if (base_ + lambda >= q_) return at(q_, linear);
         const int d1 = base_ + static_cast<int>(std::floor(lambda));
         const auto f = static_cast<float>(lambda - std::floor(lambda));
-        return lerp(at_level<RepeatS, RepeatT>(d1, linear, s, t),
-                    at_level<RepeatS, RepeatT>(d1 + 1, linear, s, t), f);
+        return lerp(at(d1, linear), at(d1 + 1, linear), f);
     }
     }
-    return sample(*texture_, str, TexCoordDerivatives{dx, dy}, unit_bias_);
+    return at(base_, false); // not reached: every MinFilter is handled above
 }
 
 } // namespace candela

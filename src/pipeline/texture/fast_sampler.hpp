@@ -34,6 +34,8 @@ class FastSampler {
     /// Whether the prepared path is used (false: every lane goes through the reference).
     bool prepared() const { return fn_ != &reference_quad; }
 
+    using Lanes = float __attribute__((vector_size(16))); // an Rgba in one vector (GCC, Clang)
+
     struct Level {
         const Rgba* texels = nullptr;
         int width = 0, height = 0;
@@ -48,9 +50,7 @@ class FastSampler {
     static void prepared_quad(const FastSampler& s, const Vec3 (&str)[4], unsigned mask,
                               Rgba (&out)[4]);
     template <bool RepeatS, bool RepeatT>
-    Rgba sample_one(Vec3 str, Vec3 dx, Vec3 dy) const;
-    template <bool RepeatS, bool RepeatT>
-    Rgba at_level(int level, bool linear, float s, float t) const;
+    Lanes at_lambda(float lambda_base, float s, float t) const;
 
     QuadFn fn_ = &reference_quad;
     const Texture* texture_ = nullptr;
@@ -64,6 +64,7 @@ class FastSampler {
     int base_ = 0, q_ = 0;
     MinFilter min_filter_ = MinFilter::Nearest;
     bool mag_linear_ = false;
+    bool mag_is_min_ = false; // no mipmaps and one filter for both: lambda chooses nothing
 };
 
 } // namespace candela
