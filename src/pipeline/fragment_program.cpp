@@ -92,8 +92,8 @@ void color_sum_stage(FragmentQuad& q, const DrawContext&) {
 void texture_stage(FragmentQuad& q, const DrawContext& ctx) {
     const FragmentProgram& p = *ctx.program;
     Rgba texels[4][kMaxTextureUnits];
-    for (auto& lane : texels)
-        for (Rgba& t : lane) t = {0, 0, 0, 0}; // a disabled unit reads (0,0,0,0) (crossbar)
+    for (auto& lane : texels) // a disabled unit reads (0,0,0,0) (crossbar); only units
+        for (int u = 0; u < p.unit_count; ++u) lane[u] = {0, 0, 0, 0}; // < unit_count are read
     for (int i = 0; i < p.active_count; ++i) {
         const ActiveTexture& at = p.active[static_cast<std::size_t>(i)];
         Vec3 str[4];

@@ -50,9 +50,12 @@ FastTexEnv::FastTexEnv(std::span<const ResolvedTexUnit> units) {
         units_[static_cast<std::size_t>(count_++)] = u;
     }
     prepared_ = true;
+    const Unit& u = units_[0];
+    modulate_one_ = count_ == 1 && u.rgb_modulate && u.alpha_modulate && u.rgb_src_texture[0] &&
+                    !u.rgb_src_texture[1] && u.alpha_src_texture[0] && !u.alpha_src_texture[1];
 }
 
-Rgba FastTexEnv::apply(const Rgba* texels, Rgba primary) const {
+Rgba FastTexEnv::apply_chain(const Rgba* texels, Rgba primary) const {
     Rgba color = primary;
     for (int k = 0; k < count_; ++k) {
         const Unit& u = units_[static_cast<std::size_t>(k)];

@@ -9,6 +9,7 @@
 // is x exactly). A chain with any other enabled unit is not prepared and the caller runs
 // apply_texture_env.
 
+#include "candela/saturate.hpp"
 #include "candela/texture_env.hpp"
 
 #include <array>
@@ -25,7 +26,14 @@ class FastTexEnv {
 
     /// The chain's result for unit texels `texels` (indexed by unit) and the primary colour.
     /// Only valid when prepared().
-    Rgba apply(const Rgba* texels, Rgba primary) const;
+    Rgba apply(const Rgba* texels, Rgba primary) const {
+        if (modulate_one_) { // the commonest: one unit, MODULATE of an RGBA-like texture
+            const Rgba& t = texels[units_[0].index];
+            return {saturate(t.r * primary.r), saturate(t.g * primary.g), saturate(t.b * primary.b),
+                    saturate(t.a * primary.a)};
+        }
+        return apply_chain(texels, primary);
+    }
 
     struct Unit {
         int index = 0;             // the texture unit
@@ -36,8 +44,11 @@ class FastTexEnv {
     };
 
   private:
+    Rgba apply_chain(const Rgba* texels, Rgba primary) const;
+
     bool prepared_ = false;
-    int count_ = 0; // enabled units, in order
+    bool modulate_one_ = false; // one unit, RGB and alpha = TEXTURE * PREVIOUS
+    int count_ = 0;             // enabled units, in order
     std::array<Unit, kMaxTextureUnits> units_{};
 };
 

@@ -27,7 +27,7 @@ double coordinate(float s) {
 // Below this, the reference's positive_mod takes its integer branch and fu + 1 is exact.
 constexpr double kIntegerRange = 1.0e15;
 
-int repeat_index(long long k, int size, int mask) {
+[[gnu::always_inline]] inline int repeat_index(long long k, int size, int mask) {
     if (mask >= 0) return static_cast<int>(k & mask);
     long long m = k % size;
     if (m < 0) m += size;
@@ -84,7 +84,7 @@ Lanes lerp(Lanes a, Lanes b, float t) {
 // One axis of a LINEAR lookup: the texel indices of floor(u) and floor(u) + 1 and frac(u).
 // While |u| < kIntegerRange floor is taken in integers (exact: the same value as std::floor).
 template <bool Repeat>
-float linear_axis(double u, int size, int mask, int& i0, int& i1) {
+[[gnu::always_inline]] inline float linear_axis(double u, int size, int mask, int& i0, int& i1) {
     if (std::fabs(u) < kIntegerRange) {
         long long k = static_cast<long long>(u);
         if (static_cast<double>(k) > u) --k;
@@ -106,7 +106,7 @@ float linear_axis(double u, int size, int mask, int& i0, int& i1) {
 
 // One axis of a NEAREST lookup: the wrapped index of floor(u).
 template <bool Repeat>
-int nearest_axis(double u, int size, int mask) {
+[[gnu::always_inline]] inline int nearest_axis(double u, int size, int mask) {
     if (std::fabs(u) < kIntegerRange) {
         long long k = static_cast<long long>(u);
         if (static_cast<double>(k) > u) --k;
@@ -122,7 +122,8 @@ bool fast_wrap(WrapMode m) {
 
 // One level, one filter (the reference's sample_nearest / sample_linear for dims 2).
 template <bool RepeatS, bool RepeatT>
-Lanes level_lanes(const FastSampler::Level& img, bool linear, float s, float t) {
+[[gnu::always_inline]] inline Lanes level_lanes(const FastSampler::Level& img, bool linear, float s,
+                                                float t) {
     const auto texel = [&img](int i, int j) {
         return load(img.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(img.width) +
                                static_cast<std::size_t>(i)]);
