@@ -369,7 +369,8 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     p.dither = f.dither && info.type == ChannelType::Unorm && !info.srgb &&
                std::any_of(info.channels.begin(), info.channels.end(),
                            [](const ChannelLayout& c) { return dithers_channel(c.bits); });
-    if (key.index_mode) { // colour-index mode: its own chain (fragment_index.cpp)
+    if (key.index_mode) {    // colour-index mode: its own chain (fragment_index.cpp)
+        p.dither = f.dither; // index fractions are always dithered (quantize_index)
         make_index_stages(p, state, key, target);
         return p;
     }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace candela {
 namespace {
 
@@ -239,28 +241,33 @@ TEST(FramebufferIndex, ConfigurationErrorsNameTheField) {
 }
 
 TEST(FramebufferAccum, ReturnIsDitheredWhenAsked) {
-    FramebufferConfig c{4, 4};
+    // Dithering applies to channels narrower than 8 bits (dither.hpp): RGB565 here.
+    FramebufferConfig c{4, 4, PixelFormat::Rgb565};
     c.accum_bits = 16;
     Framebuffer fb(c);
-    fb.clear_color({0.5f, 0.25f, 0.75f, 1}); // ACCUM/LOAD read it back
+    fb.clear_color({0.5f, 0.25f, 0.75f, 1}); // stored red 16/31; ACCUM/LOAD read it back
     fb.accum(AccumOp::Load, 1.0f, std::nullopt, {});
-    // stored 128/255, 64/255, 191/255 times 0.3: 38.4, 19.2, 57.3 codes
+    // RETURN 0.3: red 16/31 * 0.3 * 31 = 4.8 codes (the accumulation buffer's 16 bits keep it)
+    const double codes = fb.accum_buffer().value_at(0, 0).r * 0.3 * 31;
+    ASSERT_GT(codes - std::floor(codes), 0.1); // not near a code: dithering has work to do
     fb.accum(AccumOp::Return, 0.3f, std::nullopt, {}, false);
-    EXPECT_EQ(fb.pixel(0, 0).r, 38);
-    EXPECT_EQ(fb.pixel(3, 2).r, 38);
+    const auto red = [&](int x, int y) {
+        return static_cast<int>(std::lround(fb.read_color(x, y).r * 31));
+    };
+    EXPECT_EQ(red(0, 0), std::lround(codes));
+    EXPECT_EQ(red(3, 2), std::lround(codes));
     fb.accum(AccumOp::Return, 0.3f, std::nullopt, {}, true);
-    int red_sum = 0, ups = 0;
+    int sum = 0, ups = 0;
+    const int low = static_cast<int>(std::floor(codes));
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 4; ++x) {
-            const Rgba8 p = fb.pixel(x, y);
-            EXPECT_TRUE(p.r == 38 || p.r == 39) << int(p.r);
-            EXPECT_TRUE(p.b == 57 || p.b == 58) << int(p.b);
-            red_sum += p.r;
-            ups += p.r == 39;
+            EXPECT_TRUE(red(x, y) == low || red(x, y) == low + 1) << red(x, y);
+            sum += red(x, y);
+            ups += red(x, y) == low + 1;
         }
-    EXPECT_GT(ups, 0);                      // some round up ...
-    EXPECT_LT(ups, 16);                     // ... not all
-    EXPECT_NEAR(red_sum / 16.0, 38.4, 0.2); // the 4x4 block averages to the value
+    EXPECT_GT(ups, 0);                        // some round up ...
+    EXPECT_LT(ups, 16);                       // ... not all
+    EXPECT_NEAR(sum / 16.0, codes, 1.0 / 16); // the 4x4 block averages to the value
 }
 
 } // namespace
