@@ -24,7 +24,9 @@ endif()
 # differential tests in tests/gl/mesa.
 set(CANDELA_GL_EXAMPLES
     lighting_materials color_material moving_light two_sided fog flat_vs_smooth texture_env
-    blend_alpha separate_specular accum_aa color_index gl_state_queries glu_scene)
+    blend_alpha separate_specular accum_aa color_index gl_state_queries glu_scene
+    # rasterization controls (polygon offset, stipple, antialiasing, point parameters)
+    hidden_line stipple smooth_aa point_params)
 set_property(GLOBAL PROPERTY CANDELA_GL_EXAMPLES "${CANDELA_GL_EXAMPLES}")
 
 # Programs whose Candela flavour is not built yet (docs/status.md): color_index needs

@@ -44,8 +44,8 @@ PARAMETERS = [
     ('TexParameter', 'fi', True, 'tex_parameter', ()),
     ('TexGen', 'fid', True, 'tex_gen', ()),
     ('Fog', 'fi', True, 'fog', ()),
+    ('PointParameter', 'fi', True, 'point_parameter', ('ARB', 'EXT')),
 ]
-# Not yet implemented (not exported): PointParameter.
 
 # Queries: glGet{Light,Material,...}{f,i}v(a, pname, out) -> api::get_light(a, pname, Out).
 QUERIES = [

@@ -11,6 +11,7 @@
 #include "candela/limits.hpp"
 #include "candela/logic_op.hpp"
 #include "candela/math.hpp"
+#include "candela/raster_ops.hpp"
 #include "candela/texture.hpp"
 #include "candela/texture_env.hpp"
 #include "candela/viewport_rect.hpp"
@@ -206,6 +207,7 @@ struct RenderState {
     FogCoordState fog_coord;
     std::array<TexCoordUnitState, kMaxTextureUnits> texture_units;
     FragmentState fragment;
+    RasterOpsState raster_ops; // polygon offset, stipple, antialiasing, point parameters
 
     StateKey key() const;
     /// Whether unit u's coordinates reach the fragments: texture_units[u].enabled, or a texture
@@ -213,6 +215,9 @@ struct RenderState {
     bool carries_tex_coords(std::size_t u) const {
         return texture_units[u].enabled || fragment.textures[u].texture != nullptr;
     }
+    /// Whether fragments may carry a coverage below 1 (smooth points or lines): alpha is
+    /// multiplied by it after fog, in the general fragment path.
+    bool needs_coverage() const { return raster_ops.smooth.point || raster_ops.smooth.line; }
     /// Whether unit u samples: a complete texture is bound (an incomplete one disables the unit).
     bool samples_texture(std::size_t u) const {
         const auto& t = fragment.textures[u].texture;

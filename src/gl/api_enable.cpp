@@ -2,6 +2,7 @@
 // RenderState or the lighting parameters. A capability Candela does not implement yet is
 // INVALID_ENUM, so a program never believes it is on (docs/status.md lists them).
 #include "gl/context.hpp"
+#include "gl/raster_ops_gl.hpp"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -44,6 +45,7 @@ bool* flag_for(Context& ctx, GLenum cap) {
     default:
         break;
     }
+    if (bool* f = raster_ops_flag(ctx, cap)) return f; // offset, stipple, smooth
     const auto unit = static_cast<std::size_t>(ctx.active_texture);
     if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
         return &s.texture_units[unit].gen[cap - GL_TEXTURE_GEN_S].enabled;

@@ -3,6 +3,7 @@
 #include "gl/api.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_enums.hpp"
+#include "gl/raster_ops_gl.hpp"
 #include "gl/strings.hpp"
 
 #include <GL/gl.h>
@@ -399,6 +400,8 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     }
     (void)fb;
     if (query_fragment(ctx, pname, out)) return true;
+    if (query_raster_ops(ctx, pname, out)) return true;
+    if (query_client_attrib(ctx, pname, out)) return true;
     if (const int slot = hint_slot(pname); slot >= 0)
         return out.integer(0, ctx.hints[static_cast<std::size_t>(slot)]), true;
     if (const auto enabled = is_enabled(ctx, pname)) return out.boolean(0, *enabled), true;

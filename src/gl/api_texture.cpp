@@ -508,6 +508,39 @@ void get_tex_level_parameter(GLenum target, GLint level, GLenum pname, const Out
 
 } // namespace candela::gl::api
 
+namespace {
+
+// ---- copies from the framebuffer: glCopyTexImage1D/2D, glCopyTexSubImage1D/2D ----------------
+// The region is read as RGBA floats (pixels outside the framebuffer read 0) and specified as
+// glTexImage / glTexSubImage with GL_RGBA, GL_FLOAT and the default unpack modes.
+std::vector<float> read_framebuffer_rgba(const Framebuffer& fb, GLint x, GLint y, GLsizei w,
+                                         GLsizei h) {
+    std::vector<float> rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const long long fx = static_cast<long long>(x) + i, fy = static_cast<long long>(y) + j;
+            if (fx < 0 || fy < 0 || fx >= fb.width() || fy >= fb.height()) continue;
+            const Rgba8 p = fb.pixel(int(fx), int(fy));
+            float* d = &rgba[(static_cast<std::size_t>(j) * w + i) * 4];
+            d[0] = p.r / 255.0f, d[1] = p.g / 255.0f, d[2] = p.b / 255.0f, d[3] = p.a / 255.0f;
+        }
+    return rgba;
+}
+
+template <class Specify>
+void copy_from_framebuffer(Context& ctx, GLint x, GLint y, GLsizei w, GLsizei h, Specify specify) {
+    Framebuffer* fb = ctx.framebuffer();
+    if (!fb) return ctx.record_error(GL_INVALID_OPERATION);
+    if (w < 0 || h < 0) return ctx.record_error(GL_INVALID_VALUE);
+    const std::vector<float> rgba = read_framebuffer_rgba(*fb, x, y, w, h);
+    const PixelStoreModes saved = ctx.unpack;
+    ctx.unpack = PixelStoreModes{};
+    specify(rgba.data());
+    ctx.unpack = saved;
+}
+
+} // namespace
+
 extern "C" {
 
 void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border,
@@ -532,24 +565,40 @@ void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum ifmt, GLint 
     Context* ctx =
         recorded_context([=] { glCopyTexImage2D(target, level, ifmt, x, y, w, h, border); });
     if (!ctx) return;
-    Framebuffer* fb = ctx->framebuffer();
-    if (!fb) return ctx->record_error(GL_INVALID_OPERATION);
-    if (w < 0 || h < 0) return ctx->record_error(GL_INVALID_VALUE);
-    // Read the framebuffer region as RGBA floats, then specify it like glTexImage2D.
-    std::vector<float> rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f);
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            const long long fx = static_cast<long long>(x) + i, fy = static_cast<long long>(y) + j;
-            if (fx < 0 || fy < 0 || fx >= fb->width() || fy >= fb->height()) continue;
-            const Rgba8 p = fb->pixel(int(fx), int(fy));
-            float* d = &rgba[(static_cast<std::size_t>(j) * w + i) * 4];
-            d[0] = p.r / 255.0f, d[1] = p.g / 255.0f, d[2] = p.b / 255.0f, d[3] = p.a / 255.0f;
-        }
-    const PixelStoreModes saved = ctx->unpack;
-    ctx->unpack = PixelStoreModes{};
-    tex_image(target, level, static_cast<GLint>(ifmt), w, h, border, GL_RGBA, GL_FLOAT, rgba.data(),
-              false);
-    ctx->unpack = saved;
+    copy_from_framebuffer(*ctx, x, y, w, h, [&](const float* rgba) {
+        tex_image(target, level, static_cast<GLint>(ifmt), w, h, border, GL_RGBA, GL_FLOAT, rgba,
+                  false);
+    });
+}
+
+void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y,
+                                 GLsizei w, GLint border) {
+    Context* ctx =
+        recorded_context([=] { glCopyTexImage1D(target, level, ifmt, x, y, w, border); });
+    if (!ctx) return;
+    copy_from_framebuffer(*ctx, x, y, w, 1, [&](const float* rgba) {
+        tex_image(target, level, static_cast<GLint>(ifmt), w, 1, border, GL_RGBA, GL_FLOAT, rgba,
+                  true);
+    });
+}
+
+void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoff, GLint yoff, GLint x,
+                                    GLint y, GLsizei w, GLsizei h) {
+    Context* ctx =
+        recorded_context([=] { glCopyTexSubImage2D(target, level, xoff, yoff, x, y, w, h); });
+    if (!ctx) return;
+    copy_from_framebuffer(*ctx, x, y, w, h, [&](const float* rgba) {
+        tex_sub_image(target, level, xoff, yoff, w, h, GL_RGBA, GL_FLOAT, rgba, false);
+    });
+}
+
+void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xoff, GLint x, GLint y,
+                                    GLsizei w) {
+    Context* ctx = recorded_context([=] { glCopyTexSubImage1D(target, level, xoff, x, y, w); });
+    if (!ctx) return;
+    copy_from_framebuffer(*ctx, x, y, w, 1, [&](const float* rgba) {
+        tex_sub_image(target, level, xoff, 0, w, 1, GL_RGBA, GL_FLOAT, rgba, true);
+    });
 }
 
 void GLAPIENTRY glGenTextures(GLsizei n, GLuint* names) {

@@ -1,6 +1,7 @@
 #include "gl/attrib_stack.hpp"
 
 #include "gl/context.hpp"
+#include "gl/raster_ops_gl.hpp"
 
 namespace candela::gl {
 
@@ -135,6 +136,7 @@ bool pop_attrib(Context& ctx) {
         ctx.active_texture = s.active_texture;
     }
     if (m & GL_LIST_BIT) ctx.lists.base = s.list_base;
+    restore_raster_ops(ctx, s, m); // offset, stipple, smooth, point parameters
     return true;
 }
 

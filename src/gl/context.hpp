@@ -9,6 +9,7 @@
 #include "candela/render_state.hpp"
 #include "gl/attrib_stack.hpp"
 #include "gl/client_arrays.hpp"
+#include "gl/client_attrib.hpp"
 #include "gl/display_lists.hpp"
 #include "gl/immediate.hpp"
 #include "gl/matrix_stack.hpp"
@@ -110,6 +111,7 @@ class Context {
     BufferObjects buffers;                                           // GL 1.5 buffer objects
     std::shared_ptr<BufferObject> array_buffer, element_buffer;
     GLuint array_buffer_name = 0, element_buffer_name = 0;
+    std::vector<ClientAttribSnapshot> client_attrib_stack; // glPushClientAttrib
 
     GLenum matrix_mode = GL_MODELVIEW;
     MatrixStack modelview{kModelviewStackDepth};

@@ -34,19 +34,27 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         return in.edge_flags ? (in.edge_flags[v] ? 1u : 0u) : (in.edge_flag ? 1u : 0u);
     };
     const bool first = in.provoking == ProvokingVertex::First;
+    // Line stipple: a sink that counts fragments along lines is told where a run restarts.
+    auto restart = [&] {
+        if constexpr (requires { sink.begin_line_run(); }) sink.begin_line_run();
+    };
     switch (in.type) {
     case PrimitiveType::Points:
         for (std::size_t i = 0; i < n; ++i) sink.point(V(i));
         break;
     case PrimitiveType::Lines:
-        for (std::size_t i = 0; i + 1 < n; i += 2)
+        for (std::size_t i = 0; i + 1 < n; i += 2) {
+            restart();
             sink.line(V(i), V(i + 1), first ? V(i) : V(i + 1));
+        }
         break;
     case PrimitiveType::LineStrip:
+        restart();
         for (std::size_t i = 0; i + 1 < n; ++i) sink.line(V(i), V(i + 1), first ? V(i) : V(i + 1));
         break;
     case PrimitiveType::LineLoop:
         if (n < 2) break;
+        restart();
         for (std::size_t i = 0; i + 1 < n; ++i) sink.line(V(i), V(i + 1), first ? V(i) : V(i + 1));
         sink.line(V(n - 1), V(0), first ? V(n - 1) : V(0));
         break;

@@ -16,6 +16,7 @@
 // texture stage takes screen derivatives from the quad.
 
 #include "candela/framebuffer.hpp"
+#include "candela/raster_ops.hpp"
 #include "layout.hpp"
 
 #include <cstdint>
@@ -30,6 +31,10 @@ struct FragmentQuad {
     float attr[kMaxRasterAttrs][4];
     float color[4][4]; // r, g, b, a per lane: the fragment colour as stages change it
     float secondary[4][4];
+    // Antialiasing (raster_smooth.cpp): while has_coverage, alpha is multiplied by coverage[l]
+    // after fog. Only point and line rasterizers set it, and clear it when they return.
+    bool has_coverage = false;
+    float coverage[4] = {1, 1, 1, 1};
 };
 
 /// A rectangle of pixels [x0, x1) x [y0, y1).
@@ -52,6 +57,10 @@ struct DrawContext {
     bool color_sum = false;
     QuadFn process = nullptr; // the key's fragment pipeline for a quad whose z and attr are set
     const FragmentProgram* program = nullptr; // the general path's stages (fragment_program.hpp)
+    // Rasterization controls (raster_ops.hpp): null or false when off.
+    const PolygonStippleState* polygon_stipple = nullptr;
+    const LineStippleState* line_stipple = nullptr;
+    bool point_smooth = false, line_smooth = false;
 };
 
 } // namespace candela::pipeline

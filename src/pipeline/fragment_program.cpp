@@ -132,6 +132,13 @@ void fog_stage(FragmentQuad& q, const DrawContext& ctx) {
     }
 }
 
+// Antialiasing application (spec 3.12): alpha times the fragment's coverage, after fog.
+void coverage_stage(FragmentQuad& q, const DrawContext&) {
+    if (!q.has_coverage) return;
+    for (int l = 0; l < 4; ++l)
+        if (alive(q, l)) q.color[3][l] *= q.coverage[l];
+}
+
 template <bool Fixed>
 void alpha_stage(FragmentQuad& q, const DrawContext& ctx) {
     const FragmentProgram& p = *ctx.program;
@@ -358,6 +365,7 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     if (p.active_count > 0) push(p, &texture_stage);
     if (key.color_sum || shade == ShadeModel::Phong) push(p, &color_sum_stage);
     if (f.fog.enabled) push(p, key.fog_per_vertex ? &fog_stage<true> : &fog_stage<false>);
+    if (state.needs_coverage()) push(p, &coverage_stage);
     if (f.alpha_test.enabled) push(p, p.alpha_bits > 0 ? &alpha_stage<true> : &alpha_stage<false>);
     if (p.stencil_on)
         push(p, p.depth_on ? &stencil_depth_stage<true> : &stencil_depth_stage<false>);

@@ -25,6 +25,9 @@ class PrimitiveStage {
     void line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking);
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t provoking,
                   unsigned edges);
+    /// Assembly calls it at each independent line and at each strip or loop start: the line
+    /// stipple counter restarts (spec 3.4.2).
+    void begin_line_run() { stipple_counter_ = 0; }
 
     static constexpr std::size_t kBatchLimit = 2048;
 
@@ -36,6 +39,10 @@ class PrimitiveStage {
     void emit_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c,
                        int face, bool front, const float* provoking);
     void maybe_flush();
+    // Rasterization controls (raster_ops.hpp).
+    double polygon_offset(const WindowVertex& a, const WindowVertex& b,
+                          const WindowVertex& c) const;
+    float point_size(const WindowVertex& v) const;
 
     const RenderState& state_;
     const VertexBuffer& vb_;
@@ -47,6 +54,14 @@ class PrimitiveStage {
     TileBins& bins_;
     FunctionRef<void()> flush_;
     bool two_sided_;
+    // Rasterization controls: the stipple counter of the current line run, the depth offset
+    // added to what emit_* sets up (a polygon's offset while its edges or vertices are drawn),
+    // the depth buffer's minimum resolvable difference, the inverse projection (eye distance of
+    // attenuated points).
+    std::int64_t stipple_counter_ = 0;
+    double z_offset_ = 0;
+    double mrd_;
+    Mat4 inv_projection_;
     // Scratch, reused for every primitive.
     ClipPolygon poly_, scratch_;
     ClipVertex va_, vb2_, vp2_;

@@ -20,6 +20,29 @@ void raster_line(const LineSetup& l, const PixelRect& tile, const DrawContext& c
                  FragmentQuad& q);
 void raster_point(const PointSetup& p, const PixelRect& tile, const DrawContext& ctx,
                   FragmentQuad& q);
+// Antialiased forms (raster_smooth.cpp), chosen by raster_line / raster_point when the draw's
+// LINE_SMOOTH / POINT_SMOOTH is on: every pixel the shape touches, its coverage in q.coverage.
+void raster_line_smooth(const LineSetup& l, const PixelRect& tile, const DrawContext& ctx,
+                        FragmentQuad& q);
+void raster_point_smooth(const PointSetup& p, const PixelRect& tile, const DrawContext& ctx,
+                         FragmentQuad& q);
+/// The fraction of pixel (px, py) inside the disc of radius r centred at (cx, cy), from 16 x 16
+/// stratified samples (spec 3.3.2: the area of the intersection).
+float disc_coverage(int px, int py, double cx, double cy, double r);
+/// The fraction of pixel (px, py) inside the rectangle of half width hw around the segment
+/// (x0, y0) - (x1, y1), without end caps (spec 3.4.3): exact (polygon clipping).
+float segment_coverage(int px, int py, double x0, double y0, double x1, double y1, double hw);
+/// Line stipple (spec 3.4.2): whether fragment number s of a line is drawn.
+inline bool line_stipple_passes(const LineStippleState& st, std::int64_t s) {
+    return (st.pattern >> ((s / st.factor) & 15)) & 1u;
+}
+/// The polygon stipple's mask for the quad whose lower-left pixel is (x, y) (bit l: lane l).
+inline unsigned polygon_stipple_mask(const PolygonStippleState& st, int x, int y) {
+    unsigned m = 0;
+    for (int l = 0; l < 4; ++l)
+        m |= static_cast<unsigned>(st.passes(x + (l & 1), y + (l >> 1))) << l;
+    return m;
+}
 
 inline PixelRect clip_rect(const PixelRect& a, const PixelRect& b) {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
@@ -60,6 +83,7 @@ void raster_triangle(const TriangleSetup& t, const PixelRect& tile, const DrawCo
             mask &= row_mask;
             if (x < r.x0) mask &= ~5u;
             if (x + 1 >= r.x1) mask &= ~10u;
+            if (ctx.polygon_stipple) mask &= polygon_stipple_mask(*ctx.polygon_stipple, x, y);
             if (!mask) continue;
             q.x = x;
             q.y = y;

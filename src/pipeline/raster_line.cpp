@@ -23,8 +23,11 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 
 void raster_line(const LineSetup& ls, const PixelRect& tile, const DrawContext& ctx,
                  FragmentQuad& q) {
+    if (ctx.line_smooth) return raster_line_smooth(ls, tile, ctx, q);
     const PixelRect r = clip_rect(ls.box, tile);
     if (r.empty()) return;
+    const LineStippleState* stipple = ctx.line_stipple;
+    const bool forward = (ls.x_major ? ls.x1 - ls.x0 : ls.y1 - ls.y0) > 0;
     constexpr std::int64_t S = kSubpixel;
     // Major axis a, minor axis b.
     const std::int64_t a0 = ls.x_major ? ls.x0 : ls.y0, a1 = ls.x_major ? ls.x1 : ls.y1;
@@ -39,6 +42,11 @@ void raster_line(const LineSetup& ls, const PixelRect& tile, const DrawContext& 
     q.front_facing = ls.front_facing;
     const std::int64_t w = ls.width;
     for (std::int64_t i = first; i <= last; ++i) {
+        // Stipple (3.4.2): the counter advances once per column from the start point; every
+        // fragment of a wide line's column shares its bit.
+        if (stipple && !line_stipple_passes(*stipple, ls.stipple_start +
+                                                          (forward ? i - ls.first : ls.last - i)))
+            continue;
         const std::int64_t c = i * S + S / 2;
         const std::int64_t num = c - a0;
         // Minor coordinate at the centre, offset by -(w-1)/2: row = floor(value / S).

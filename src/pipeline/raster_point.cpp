@@ -6,8 +6,10 @@ namespace candela::pipeline {
 
 void raster_point(const PointSetup& p, const PixelRect& tile, const DrawContext& ctx,
                   FragmentQuad& q) {
+    if (ctx.point_smooth) return raster_point_smooth(p, tile, ctx, q);
     const PixelRect r = clip_rect(p.box, tile);
     if (r.empty()) return;
+
     const int total = ctx.raster.total();
     q.front_facing = p.front_facing;
     for (int y = r.y0 & ~1; y < r.y1; y += 2)

@@ -52,7 +52,8 @@ StateKey RenderState::key() const {
     bool textured = false;
     for (std::size_t u = 0; u < f.textures.size(); ++u) textured |= samples_texture(u);
     k.fragment_ops = textured || f.fog.enabled || f.alpha_test.enabled || f.stencil.enabled ||
-                     f.blend.enabled || f.logic_op_enabled || !f.color_mask.all();
+                     f.blend.enabled || f.logic_op_enabled || !f.color_mask.all() ||
+                     needs_coverage();
     k.dither = f.dither;
     k.fog_per_vertex = f.fog.enabled && !fog_per_fragment(f.fog.hint);
     return k;

@@ -82,6 +82,12 @@ void validate(const RenderState& s, const VertexStream& v) {
         throw DrawError("draw: point size must be positive (GL INVALID_VALUE)");
     if (!(s.raster.line_width > 0.0f))
         throw DrawError("draw: line width must be positive (GL INVALID_VALUE)");
+    const RasterOpsState& ops = s.raster_ops;
+    if (ops.line_stipple.factor < 1 || ops.line_stipple.factor > 256)
+        throw DrawError("draw: line stipple factor must be in 1..256");
+    const PointParamsState& pp = ops.point_params;
+    if (!(pp.size_min >= 0.0f) || !(pp.size_max >= 0.0f) || !(pp.fade_threshold >= 0.0f))
+        throw DrawError("draw: point size min/max and fade threshold must be non-negative");
     if (!std::isfinite(s.viewport.depth_near) || !std::isfinite(s.viewport.depth_far))
         throw DrawError("draw: depth range must be finite");
     check_attribute(v.position, "position");
@@ -165,6 +171,12 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const FragmentProgram program =
         make_fragment_program(state, key, layouts.raster, target, impl_->fragment);
     ctx.program = &program;
+    // Rasterization controls (raster_ops.hpp).
+    const RasterOpsState& ops = state.raster_ops;
+    if (ops.polygon_stipple.enabled) ctx.polygon_stipple = &ops.polygon_stipple;
+    if (ops.line_stipple.enabled) ctx.line_stipple = &ops.line_stipple;
+    ctx.point_smooth = ops.smooth.point;
+    ctx.line_smooth = ops.smooth.line;
 
     PrimitiveBatch& batch = impl_->batch;
     TileBins& bins = impl_->bins;

@@ -187,9 +187,11 @@ bool setup_line(const WindowVertex& a, const WindowVertex& b, const RasterLayout
     if (l.x0 == l.x1 && l.y0 == l.y1) return false;
     l.x_major = std::llabs(l.x1 - l.x0) >= std::llabs(l.y1 - l.y0);
     l.width = rounded_width(width);
+    l.smooth_width = std::isfinite(width) ? std::min(width, 4096.0f) : 1.0f;
     line_columns(l);
     if (l.first > l.last) return false;
-    const int pad = l.width / 2 + 2;
+    const int pad =
+        static_cast<int>(std::max<float>(static_cast<float>(l.width), l.smooth_width)) / 2 + 2;
     const int lx = static_cast<int>(floor_div(std::min(l.x0, l.x1), kSubpixel)) - pad;
     const int hx = static_cast<int>(floor_div(std::max(l.x0, l.x1), kSubpixel)) + pad;
     const int ly = static_cast<int>(floor_div(std::min(l.y0, l.y1), kSubpixel)) - pad;
@@ -212,7 +214,8 @@ bool setup_line(const WindowVertex& a, const WindowVertex& b, const RasterLayout
 }
 
 bool setup_point(const WindowVertex& v, const RasterLayout& r, int face, bool front,
-                 const float* provoking, float size, const PixelRect& bounds, PointSetup& p) {
+                 const float* provoking, float size, const PixelRect& bounds, PointSetup& p,
+                 bool smooth) {
     const int s = rounded_width(size);
     // Spec 3.3: odd sizes centre on the pixel containing the point, even sizes on the nearest
     // pixel corner; the fragments are those whose centres fall in the s x s square.
@@ -223,6 +226,16 @@ bool setup_point(const WindowVertex& v, const RasterLayout& r, int face, bool fr
     const int y0 = s % 2 ? static_cast<int>(std::floor(y)) - (s - 1) / 2
                          : static_cast<int>(std::floor(y + 0.5)) - s / 2;
     p.box = intersect({x0, y0, x0 + s, y0 + s}, bounds);
+    p.cx = x;
+    p.cy = y;
+    p.size = std::isfinite(size) ? std::min(size, 4096.0f) : 1.0f;
+    if (smooth) { // every pixel the disc touches
+        const double rad = p.size * 0.5;
+        p.box = intersect(
+            {static_cast<int>(std::floor(x - rad)), static_cast<int>(std::floor(y - rad)),
+             static_cast<int>(std::floor(x + rad)) + 1, static_cast<int>(std::floor(y + rad)) + 1},
+            bounds);
+    }
     if (p.box.empty()) return false;
     p.front_facing = front;
     p.z = v.z;

@@ -52,6 +52,8 @@ struct LineSetup {
     float w0, w1;                                   // 1/w at the ends
     float a0[kMaxRasterAttrs], a1[kMaxRasterAttrs]; // a/w at the ends (interpolated ones)
     float flat[kMaxRasterAttrs];
+    std::int64_t stipple_start = 0; // line stipple counter at the segment's first fragment
+    float smooth_width = 1.0f;      // the unrounded width (antialiased lines)
 };
 
 struct PointSetup {
@@ -59,6 +61,8 @@ struct PointSetup {
     bool front_facing;
     double z;
     float attr[kMaxRasterAttrs]; // all raster attributes (a point's values are constant)
+    double cx = 0, cy = 0;       // the point's window position (antialiased points)
+    float size = 1.0f;           // the unrounded (derived) size
 };
 
 struct ViewportTransform {
@@ -79,8 +83,11 @@ bool setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVe
 bool setup_line(const WindowVertex& a, const WindowVertex& b, const RasterLayout& r, int face,
                 bool front, const float* provoking, float width, const PixelRect& bounds,
                 LineSetup& out);
+/// `smooth`: the box covers every pixel the disc of diameter `size` touches (antialiased points)
+/// instead of the rounded square.
 bool setup_point(const WindowVertex& v, const RasterLayout& r, int face, bool front,
-                 const float* provoking, float size, const PixelRect& bounds, PointSetup& out);
+                 const float* provoking, float size, const PixelRect& bounds, PointSetup& out,
+                 bool smooth = false);
 
 /// GL's aliased point size / line width rounding: round to nearest, at least 1.
 int rounded_width(float w);

@@ -18,5 +18,6 @@ set(pipeline_tests
   fog_render_test.cpp
   fragment_ops_render_test.cpp
   formats_render_test.cpp
-  thread_pool_test.cpp)
+  thread_pool_test.cpp
+  raster_ops_test.cpp)
 candela_add_test(test_pipeline LABEL pipeline SOURCES ${pipeline_tests})

@@ -63,8 +63,10 @@ struct Mesh {
     std::vector<float> normal;
     std::vector<std::uint32_t> indices;
 
+    // push_back, not insert of an initializer list: GCC 12 reports a false stringop-overflow
+    // for the latter once the caller is inlined.
     void vertex(float x, float y, float z = 0, float w = 1) {
-        pos.insert(pos.end(), {x * w, y * w, z * w, w});
+        for (const float v : {x * w, y * w, z * w, w}) pos.push_back(v);
     }
     void vertex(float x, float y, float z, Rgba c) {
         vertex(x, y, z);

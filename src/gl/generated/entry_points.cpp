@@ -259,6 +259,14 @@ void GLAPIENTRY glFogf(GLenum pname, GLfloat param) { api::fog(pname, Params::sc
 void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params) { api::fog(pname, Params::vector(params)); }
 void GLAPIENTRY glFogi(GLenum pname, GLint param) { api::fog(pname, Params::scalar(param)); }
 void GLAPIENTRY glFogiv(GLenum pname, const GLint *params) { api::fog(pname, Params::vector(params)); }
+void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param) { api::point_parameter(pname, Params::scalar(param)); }
+void GLAPIENTRY glPointParameterfARB(GLenum pname, GLfloat param) { api::point_parameter(pname, Params::scalar(param)); }
+void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param) { api::point_parameter(pname, Params::scalar(param)); }
+void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat *params) { api::point_parameter(pname, Params::vector(params)); }
+void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params) { api::point_parameter(pname, Params::vector(params)); }
+void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params) { api::point_parameter(pname, Params::vector(params)); }
+void GLAPIENTRY glPointParameteri(GLenum pname, GLint param) { api::point_parameter(pname, Params::scalar(param)); }
+void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint *params) { api::point_parameter(pname, Params::vector(params)); }
 void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params) { api::get_light(light, pname, Out(params)); }
 void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *params) { api::get_light(light, pname, Out(params)); }
 void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params) { api::get_material(face, pname, Out(params)); }
