@@ -27,7 +27,9 @@ set(CANDELA_GL_EXAMPLES
     blend_alpha separate_specular accum_aa color_index gl_state_queries glu_scene
     # evaluators, feedback and selection (docs/evaluators-feedback.md)
     bezier_surface bezier_curve feedback_select
-    bitmap_text draw_pixels) # pixel rectangles
+    bitmap_text draw_pixels # pixel rectangles
+    # rasterization controls (polygon offset, stipple, antialiasing, point parameters)
+    hidden_line stipple smooth_aa point_params)
 set_property(GLOBAL PROPERTY CANDELA_GL_EXAMPLES "${CANDELA_GL_EXAMPLES}")
 
 # Programs whose Candela flavour is not built yet (docs/status.md). color_index has one now;

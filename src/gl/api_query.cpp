@@ -5,6 +5,7 @@
 #include "gl/api_pixels.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_enums.hpp"
+#include "gl/raster_ops_gl.hpp"
 #include "gl/strings.hpp"
 
 #include <GL/gl.h>
@@ -415,6 +416,8 @@ bool query(Context& ctx, GLenum pname, const Out& out) {
     if (query_evaluators(ctx, pname, out)) return true;      // api_eval.cpp
     if (query_feedback_select(ctx, pname, out)) return true; // feedback_select.cpp
     if (query_pixels(ctx, pname, out)) return true; // raster position, pixel transfer, buffers
+    if (query_raster_ops(ctx, pname, out)) return true;
+    if (query_client_attrib(ctx, pname, out)) return true;
     if (const int slot = hint_slot(pname); slot >= 0)
         return out.integer(0, ctx.hints[static_cast<std::size_t>(slot)]), true;
     if (const auto enabled = is_enabled(ctx, pname)) return out.boolean(0, *enabled), true;

@@ -3,6 +3,7 @@ candela_add_test(test_gl LABEL gl
           generated_test.cpp lists_attrib_test.cpp color_index_test.cpp
           evaluators_test.cpp feedback_test.cpp
           pixels_test.cpp # pixel rectangles
+          raster_ops_test.cpp client_attrib_copy_test.cpp
   LIBS candela_gl)
 target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}")
 add_subdirectory(mesa)

@@ -20,5 +20,6 @@ set(pipeline_tests
   formats_render_test.cpp
   index_mode_render_test.cpp
   thread_pool_test.cpp
-  pixel_rect_test.cpp)
+  pixel_rect_test.cpp
+  raster_ops_test.cpp)
 candela_add_test(test_pipeline LABEL pipeline SOURCES ${pipeline_tests})
