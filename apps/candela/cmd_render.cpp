@@ -1,12 +1,18 @@
-// `candela render [SCENE.json] [-o OUT.png]`: render a scene file (or the built-in materials
-// gallery) through the pipeline and write a PNG.
+// `candela render [SCENE.json] [-o OUT.png|OUT.pfm] [options]`: render a scene file (or the
+// built-in materials gallery) through the pipeline and write a PNG (or a linear PFM).
 
 #include "commands.hpp"
+#include "progress.hpp"
 
+#include "candela/hdr_io.hpp"
 #include "candela/scene_render.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -15,7 +21,10 @@ namespace candela::cli {
 namespace {
 
 struct RenderArgs {
-    std::string scene, output = "candela.png", size, shade;
+    std::string scene, output = "candela.png", size, shade, format, icc;
+    std::optional<double> gamma;
+    std::optional<int> samples;
+    bool srgb = false, linear = false, no_dither = false;
     int threads = 0;
     bool quiet = false;
 };
@@ -32,39 +41,149 @@ std::pair<int, int> parse_size(const std::string& text) {
     return {w, h};
 }
 
-ShadeModel parse_shade(const std::string& text) {
-    if (text == "flat") return ShadeModel::Flat;
-    if (text == "smooth") return ShadeModel::Smooth;
-    if (text == "phong") return ShadeModel::Phong;
+SceneShadeModel parse_shade(const std::string& text) {
+    if (text == "flat") return SceneShadeModel::Flat;
+    if (text == "smooth") return SceneShadeModel::Smooth;
+    if (text == "phong") return SceneShadeModel::Phong;
     fail_bad_input("--shade: \"" + text + "\" is not one of flat, smooth, phong");
 }
 
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+enum class OutputKind { Png, Pfm };
+
+OutputKind output_kind(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".png") return OutputKind::Png;
+    if (ext == ".pfm") return OutputKind::Pfm;
+    if (ext == ".exr")
+        fail_bad_input("-o " + path +
+                       ": OpenEXR output is not available (this build has no OpenEXR library); "
+                       "write a .pfm for linear float output");
+    fail_bad_input("-o " + path +
+                   ": the output must end in .png (an image) or .pfm (linear float)");
+}
+
+std::vector<std::uint8_t> read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail_bad_input("--icc " + path + ": cannot open the file");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Command-line options replace the scene's output settings.
+void apply_overrides(const RenderArgs& args, OutputKind kind, SceneDescription& scene) {
+    OutputDesc& out = scene.output;
+    if (!args.format.empty()) {
+        const auto f = framebuffer_format_from_name(args.format);
+        if (!f)
+            fail_bad_input("--format: \"" + args.format + "\" is not one of " +
+                           joined(framebuffer_format_names()));
+        out.format = *f;
+    }
+    if (args.samples) out.samples = *args.samples;
+    const bool encoding_given = args.srgb || args.linear || args.gamma || !args.icc.empty();
+    if (kind == OutputKind::Pfm && encoding_given)
+        fail_bad_input("-o " + args.output +
+                       ": a PFM holds linear values; --srgb, --linear, --gamma and --icc apply "
+                       "to PNG output only");
+    if (args.srgb) out.encoding = OutputEncoding::Srgb;
+    if (args.linear) out.encoding = OutputEncoding::Linear;
+    if (args.gamma) {
+        out.encoding = OutputEncoding::Gamma;
+        out.gamma = *args.gamma;
+    }
+    if (!args.icc.empty()) {
+        out.encoding = OutputEncoding::Icc;
+        out.icc_profile = args.icc;
+        out.icc_path = args.icc;
+        out.icc_data = read_bytes(args.icc);
+    }
+}
+
+const char* encoding_name(const OutputDesc& out) {
+    switch (out.encoding) {
+    case OutputEncoding::Srgb:
+        return "sRGB";
+    case OutputEncoding::Linear:
+        return "linear";
+    case OutputEncoding::Gamma:
+        return "gamma";
+    case OutputEncoding::Icc:
+        break;
+    }
+    return "ICC";
+}
+
+void write_output(const RenderArgs& args, OutputKind kind, const RenderResult& r) {
+    if (kind == OutputKind::Png) {
+        write_png(args.output, r.image, r.png);
+        return;
+    }
+    std::vector<float> rgb;
+    rgb.reserve(r.linear.size() * 3);
+    for (const Rgba& c : r.linear) rgb.insert(rgb.end(), {c.r, c.g, c.b});
+    write_pfm(args.output, r.image.width, r.image.height, rgb.data());
+}
+
+void print_summary(const RenderArgs& args, OutputKind kind, const SceneDescription& scene,
+                   const RenderResult& r) {
+    std::string encoding = kind == OutputKind::Pfm ? "linear float" : encoding_name(scene.output);
+    if (kind == OutputKind::Png && scene.output.encoding == OutputEncoding::Gamma) {
+        char g[32];
+        std::snprintf(g, sizeof g, " %g", scene.output.gamma);
+        encoding += g;
+    }
+    char time[32];
+    std::snprintf(time, sizeof time, "%.3f s", r.seconds);
+    std::cout << "wrote " << args.output << ": " << r.image.width << "x" << r.image.height << " "
+              << framebuffer_format_name(scene.output.format) << " " << encoding << ", " << r.passes
+              << (r.passes == 1 ? " pass, " : " passes, ") << r.triangles << " triangles, "
+              << r.fragments << " fragments, " << time << "\n";
+}
+
 void run_render(const RenderArgs& args) {
+    const OutputKind kind = output_kind(args.output);
     RenderOptions options;
     if (!args.size.empty()) std::tie(options.width, options.height) = parse_size(args.size);
     if (!args.shade.empty()) options.shade_model = parse_shade(args.shade);
     options.threads = args.threads;
+    options.dither = !args.no_dither;
+    const std::string scene_name = args.scene.empty() ? std::string("default scene") : args.scene;
+    ProgressBar bar("rendering", !args.quiet);
     RenderResult result;
+    SceneDescription scene;
     try {
-        const SceneDescription scene =
-            args.scene.empty() ? default_scene() : read_scene(args.scene);
+        scene = args.scene.empty() ? default_scene() : read_scene(args.scene);
+        apply_overrides(args, kind, scene);
+        const int passes = scene.output.samples;
+        options.progress = [&bar, passes](std::size_t done, std::size_t total) {
+            const std::size_t per_pass = std::max<std::size_t>(1, total / passes);
+            bar.update(
+                done, total,
+                passes > 1
+                    ? "pass " + std::to_string(std::min<std::size_t>(passes, done / per_pass + 1)) +
+                          "/" + std::to_string(passes)
+                    : std::string());
+        };
         result = render_scene(scene, options);
-        write_png(args.output, result.image);
+        bar.finish();
+        write_output(args, kind, result);
     } catch (const SceneError& e) {
         fail_bad_input(e.what());
     } catch (const UnsupportedFeature& e) {
-        fail_bad_input((args.scene.empty() ? std::string("default scene") : args.scene) + ": " +
-                       e.what());
+        fail_bad_input(scene_name + ": " + e.what());
     } catch (const ImageError& e) {
         fail_bad_input(e.what());
-    } catch (const std::invalid_argument& e) { // DrawError, bad sizes, lighting values
-        fail_bad_input("render: " + std::string(e.what()));
+    } catch (const std::invalid_argument& e) { // DrawError, bad sizes, lighting values, ICC
+        fail_bad_input(scene_name + ": " + e.what());
     }
-    if (args.quiet) return;
-    char time[32];
-    std::snprintf(time, sizeof time, "%.3f s", result.seconds);
-    std::cout << "wrote " << args.output << ": " << result.image.width << "x" << result.image.height
-              << ", " << result.triangles << " triangles, " << time << "\n";
+    if (!args.quiet) print_summary(args, kind, scene, result);
 }
 
 } // namespace
@@ -73,13 +192,39 @@ void register_render(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand(
         "render", "Render a scene file (docs/scene-format.md), or the built-in materials gallery");
-    cmd->add_option("SCENE", args->scene, "the scene file (JSON); none: the built-in scene");
-    cmd->add_option("-o,--output", args->output, "the PNG file to write")->capture_default_str();
-    cmd->add_option("--size", args->size, "WIDTHxHEIGHT, overriding the scene's output size");
+    cmd->add_option("SCENE", args->scene, "the scene file (JSON); none: the built-in gallery");
+    cmd->add_option("-o,--output", args->output,
+                    "the file to write: .png (encoded as below) or .pfm (linear float, for "
+                    "HDR formats)")
+        ->capture_default_str();
+    cmd->add_option("--size", args->size, "WIDTHxHEIGHT, overriding output.width/height");
     cmd->add_option("--shade", args->shade, "flat, smooth or phong, overriding every object's");
+    cmd->add_option("--format", args->format,
+                    "framebuffer format: rgba8, rgb565, rgba4444, rgb5a1, rgb10a2, rgba16, "
+                    "rgba16f, rgba32f, srgb8_alpha8, ...");
+    cmd->add_option("--samples", args->samples,
+                    "antialiasing: N jittered passes averaged in the accumulation buffer")
+        ->check(CLI::Range(1, kMaxAccumSamples));
+    auto* srgb = cmd->add_flag("--srgb", args->srgb, "PNG samples sRGB-encoded (the default)");
+    auto* linear = cmd->add_flag("--linear", args->linear, "PNG samples linear (gAMA 1.0)");
+    auto* gamma = cmd->add_option("--gamma", args->gamma,
+                                  "PNG samples for a display of this gamma: v^(1/G), a gAMA chunk")
+                      ->check(CLI::Range(0.1, 10.0));
+    auto* icc = cmd->add_option("--icc", args->icc,
+                                "PNG samples in this RGB ICC profile's space (lcms2), embedded")
+                    ->check(CLI::ExistingFile);
+    srgb->excludes(linear, gamma, icc);
+    linear->excludes(gamma, icc);
+    gamma->excludes(icc);
+    cmd->add_flag("--no-dither", args->no_dither, "turn GL's DITHER off (it starts on)");
     cmd->add_option("--threads", args->threads, "worker threads (0: CANDELA_THREADS, default 1)")
         ->check(CLI::Range(0, 64));
-    cmd->add_flag("-q,--quiet", args->quiet, "no summary line");
+    cmd->add_flag("-q,--quiet", args->quiet, "no summary line and no progress bar");
+    cmd->footer("Without SCENE: the materials of Table 3.1 under three lights. Options override "
+                "the scene's output section.\nExamples:\n"
+                "  candela render examples/scenes/fog-row.json -o fog.png --samples 8\n"
+                "  candela render scene.json --format rgba16f -o scene.pfm\n"
+                "  candela render --format rgb565 --gamma 2.2 -o gallery.png");
     cmd->callback([args] { run_render(*args); });
 }
 

@@ -38,7 +38,7 @@ struct SceneError : std::runtime_error {
     std::string message;
 };
 
-enum class ShadeModel { Flat, Smooth, Phong }; // Phong: lighting per fragment
+enum class SceneShadeModel { Flat, Smooth, Phong }; // Phong: lighting per fragment
 enum class Projection { Perspective, Frustum, Ortho };
 
 struct CameraDesc {
@@ -78,11 +78,11 @@ using ShapeDesc = std::variant<SphereParams, CubeParams, TorusParams, CylinderPa
 /// "sphere", "cube", ..., "teapot", "obj".
 std::string_view shape_name(const ShapeDesc& shape);
 
-enum class TexGenMode { Off, ObjectLinear, EyeLinear, SphereMap };
+enum class SceneTexGenMode { Off, ObjectLinear, EyeLinear, SphereMap };
 
 /// Texture coordinate generation for s and t (glTexGen); Off uses the mesh's coordinates.
 struct TexGenDesc {
-    TexGenMode mode = TexGenMode::Off;
+    SceneTexGenMode mode = SceneTexGenMode::Off;
     Vec4 s_plane{1, 0, 0, 0}, t_plane{0, 1, 0, 0}; ///< GL's defaults
     friend bool operator==(const TexGenDesc&, const TexGenDesc&) = default;
 };
@@ -108,7 +108,7 @@ struct ObjectDesc {
     /// the GL default material. material_name is the table name when given by name.
     std::optional<Material> material, back_material;
     std::string material_name, back_material_name;
-    std::optional<ShadeModel> shade_model; ///< nullopt: the scene's
+    std::optional<SceneShadeModel> shade_model; ///< nullopt: the scene's
     bool lighting = true;
     Rgba color{1, 1, 1, 1}; ///< the current colour (unlit objects, colour material)
     ColorMaterial color_material;
@@ -171,7 +171,7 @@ struct SceneDescription {
     /// lights after loading the camera (scene_draw.hpp: eye_space_lights).
     std::vector<Light> lights;
     LightModel light_model;
-    ShadeModel shade_model = ShadeModel::Smooth;
+    SceneShadeModel shade_model = SceneShadeModel::Smooth;
     std::vector<ObjectDesc> objects;
     FogState fog;
     BlendState blend;

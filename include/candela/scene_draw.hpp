@@ -41,7 +41,7 @@ inline Mat4 model_matrix(const ObjectDesc& object) {
 }
 
 /// The object's effective shade model and blend state (its own, else the scene's).
-ShadeModel shade_model_of(const SceneDescription& scene, const ObjectDesc& object);
+SceneShadeModel shade_model_of(const SceneDescription& scene, const ObjectDesc& object);
 const BlendState& blend_of(const SceneDescription& scene, const ObjectDesc& object);
 
 /// The palette of a colour-index scene: 2^index_bits entries, `entries` then `ramps` written

@@ -20,5 +20,9 @@ target_sources(candela PRIVATE
   scene_default.cpp
   scene_render.cpp
   scene_render_draw.cpp
+  output_encoding.cpp
   pfm.cpp)
 target_link_libraries(candela PRIVATE PNG::PNG tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+# lcms2 by its library name (Debian liblcms2-dev): consumers of the installed package link it
+# as -llcms2 with no find_dependency in CandelaConfig.cmake.
+target_link_libraries(candela PRIVATE lcms2)

@@ -104,7 +104,7 @@ std::vector<DrawItem> object_draw_items(const ObjectDesc& o) {
     return items;
 }
 
-ShadeModel shade_model_of(const SceneDescription& scene, const ObjectDesc& object) {
+SceneShadeModel shade_model_of(const SceneDescription& scene, const ObjectDesc& object) {
     return object.shade_model.value_or(scene.shade_model);
 }
 

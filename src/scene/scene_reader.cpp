@@ -17,8 +17,9 @@ namespace {
 constexpr EnumName<Projection> kProjections[] = {{"perspective", Projection::Perspective},
                                                  {"frustum", Projection::Frustum},
                                                  {"ortho", Projection::Ortho}};
-constexpr EnumName<ShadeModel> kShadeModels[] = {
-    {"flat", ShadeModel::Flat}, {"smooth", ShadeModel::Smooth}, {"phong", ShadeModel::Phong}};
+constexpr EnumName<SceneShadeModel> kShadeModels[] = {{"flat", SceneShadeModel::Flat},
+                                                      {"smooth", SceneShadeModel::Smooth},
+                                                      {"phong", SceneShadeModel::Phong}};
 constexpr EnumName<ColorControl> kColorControls[] = {
     {"single_color", ColorControl::SingleColor},
     {"separate_specular_color", ColorControl::SeparateSpecular}};
@@ -61,7 +62,7 @@ E read_enum(const Context& ctx, const JsonNode& n, const std::string& path,
 
 } // namespace
 
-ShadeModel read_shade_model(const Context& ctx, const JsonNode& n, const std::string& path) {
+SceneShadeModel read_shade_model(const Context& ctx, const JsonNode& n, const std::string& path) {
     return read_enum(ctx, n, path, kShadeModels);
 }
 

@@ -125,6 +125,6 @@ FogState read_fog(const Fields& f);
 BlendState read_blend(const Fields& f);
 OutputDesc read_output(const Fields& f);
 ColorIndexDesc read_color_index(const Fields& f, int index_bits);
-ShadeModel read_shade_model(const Context& ctx, const JsonNode& n, const std::string& path);
+SceneShadeModel read_shade_model(const Context& ctx, const JsonNode& n, const std::string& path);
 
 } // namespace candela::scene_detail

@@ -32,10 +32,11 @@ constexpr EnumName<WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
                                              {"clamp_to_edge", WrapMode::ClampToEdge},
                                              {"clamp_to_border", WrapMode::ClampToBorder},
                                              {"mirrored_repeat", WrapMode::MirroredRepeat}};
-constexpr EnumName<TexGenMode> kTexGenModes[] = {{"off", TexGenMode::Off},
-                                                 {"object_linear", TexGenMode::ObjectLinear},
-                                                 {"eye_linear", TexGenMode::EyeLinear},
-                                                 {"sphere_map", TexGenMode::SphereMap}};
+constexpr EnumName<SceneTexGenMode> kTexGenModes[] = {
+    {"off", SceneTexGenMode::Off},
+    {"object_linear", SceneTexGenMode::ObjectLinear},
+    {"eye_linear", SceneTexGenMode::EyeLinear},
+    {"sphere_map", SceneTexGenMode::SphereMap}};
 constexpr EnumName<ColorMaterialMode> kColorMaterialModes[] = {
     {"emission", ColorMaterialMode::Emission},
     {"ambient", ColorMaterialMode::Ambient},
@@ -270,8 +271,8 @@ TextureDesc read_texture(const Context& ctx, const JsonNode& n, const std::strin
         const Fields g(ctx, *v, f.path("texgen"), {"texgen"});
         if (auto m = g.get("mode"))
             t.texgen.mode = read_enum(ctx, *m, g.path("mode"), kTexGenModes);
-        const bool planar =
-            t.texgen.mode == TexGenMode::ObjectLinear || t.texgen.mode == TexGenMode::EyeLinear;
+        const bool planar = t.texgen.mode == SceneTexGenMode::ObjectLinear ||
+                            t.texgen.mode == SceneTexGenMode::EyeLinear;
         for (const auto& [name, plane] :
              {std::pair{"s_plane", &t.texgen.s_plane}, std::pair{"t_plane", &t.texgen.t_plane}})
             if (auto p = g.get(name)) {

@@ -1,33 +1,31 @@
-// The scene side of render_scene: refuse what the fragment stage cannot do yet, then turn every
-// object into draw batches (scene_draw.hpp) for scene_render_draw.cpp.
+// The scene side of render_scene: every object into draw batches (a RenderState and a mesh),
+// then the frame (scene_render_draw.cpp) and the output encoding (output_encoding.hpp).
 #include "candela/scene_render.hpp"
 
+#include "candela/output_encoding.hpp"
+#include "candela/pipeline_lighting.hpp"
 #include "candela/scene_draw.hpp"
 #include "scene_render_batches.hpp"
 
 #include <chrono>
+#include <memory>
 
 namespace candela {
 namespace {
 
-using scene_render_detail::BatchShade;
 using scene_render_detail::DrawBatch;
 using scene_render_detail::FrameSetup;
 
-std::string object_field(std::size_t i, const char* field) {
-    return "objects[" + std::to_string(i) + "]." + field;
-}
-
-BatchShade to_batch(ShadeModel s) {
+ShadeModel to_pipeline(SceneShadeModel s) {
     switch (s) {
-    case ShadeModel::Flat:
-        return BatchShade::Flat;
-    case ShadeModel::Phong:
-        return BatchShade::Phong;
-    case ShadeModel::Smooth:
+    case SceneShadeModel::Flat:
+        return ShadeModel::Flat;
+    case SceneShadeModel::Phong:
+        return ShadeModel::Phong;
+    case SceneShadeModel::Smooth:
         break;
     }
-    return BatchShade::Smooth;
+    return ShadeModel::Smooth;
 }
 
 int checked_size(int value, const char* what) {
@@ -35,6 +33,103 @@ int checked_size(int value, const char* what) {
         throw std::invalid_argument(std::string("image ") + what + " " + std::to_string(value) +
                                     " is outside 1.." + std::to_string(kMaxImageSize));
     return value;
+}
+
+/// The PNG's top row is t = 1: image row height-1-j becomes texture row j. Samples are
+/// sRGB-encoded (what an image editor saves), so the texture is SRGB8(_ALPHA8) / SLUMINANCE8 and
+/// filters run on linear values, as the framebuffer holds them.
+std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::string& field) {
+    if (!d.image)
+        throw std::invalid_argument(field + ": " + d.path.string() +
+                                    " was not loaded (scene read without files)");
+    const Image& im = *d.image;
+    const float max = im.bit_depth == 16 ? 65535.0f : 255.0f;
+    std::vector<Rgba> texels(static_cast<std::size_t>(im.width) *
+                             static_cast<std::size_t>(im.height));
+    for (int j = 0; j < im.height; ++j)
+        for (int i = 0; i < im.width; ++i) {
+            const int y = im.height - 1 - j;
+            float v[4] = {0, 0, 0, 1};
+            for (int c = 0; c < im.channels; ++c) v[c] = im.at(i, y, c) / max;
+            Rgba t;
+            if (im.channels <= 2) // grey, grey + alpha
+                t = {v[0], v[0], v[0], im.channels == 2 ? v[1] : 1.0f};
+            else
+                t = {v[0], v[1], v[2], v[3]};
+            texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(im.width) +
+                   static_cast<std::size_t>(i)] = t;
+        }
+    const bool alpha = im.channels == 2 || im.channels == 4;
+    const BaseFormat base = im.channels <= 2
+                                ? (alpha ? BaseFormat::LuminanceAlpha : BaseFormat::Luminance)
+                                : (alpha ? BaseFormat::Rgba : BaseFormat::Rgb);
+    auto tex = std::make_shared<Texture>(TextureTarget::Texture2D);
+    tex->set_image(0, TextureImage(im.width, im.height, {base, TexelPrecision::Srgb8}, texels));
+    tex->set_params(d.sampler);
+    if (uses_mipmaps(d.sampler.min_filter)) tex->generate_mipmaps();
+    if (!tex->complete())
+        throw std::invalid_argument(field + ": " + d.path.string() +
+                                    " gives an incomplete texture: " + tex->incomplete_reason());
+    return tex;
+}
+
+/// glTexGen for s and t, planes specified with the camera on the modelview stack (as the
+/// lights are): eye planes are the world planes times the inverse view matrix.
+void set_texgen(TexCoordUnitState& unit, const TexGenDesc& g, const Mat4& view) {
+    if (g.mode == SceneTexGenMode::Off) return;
+    Mat4 inverse_view;
+    if (!invert(view, inverse_view)) inverse_view = Mat4::identity();
+    const Mat4 plane_to_eye = transpose(inverse_view);
+    const Vec4 planes[2] = {g.s_plane, g.t_plane};
+    for (int c = 0; c < 2; ++c) {
+        TexGen& t = unit.gen[static_cast<std::size_t>(c)];
+        t.enabled = true;
+        switch (g.mode) {
+        case SceneTexGenMode::ObjectLinear:
+            t.mode = TexGenMode::ObjectLinear;
+            t.object_plane = planes[c];
+            break;
+        case SceneTexGenMode::EyeLinear:
+            t.mode = TexGenMode::EyeLinear;
+            t.eye_plane = plane_to_eye * planes[c];
+            break;
+        case SceneTexGenMode::SphereMap:
+        case SceneTexGenMode::Off:
+            t.mode = TexGenMode::SphereMap;
+            break;
+        }
+    }
+}
+
+RenderState base_state(const SceneDescription& scene, const ObjectDesc& o, const Mat4& modelview,
+                       int width, int height, bool dither) {
+    RenderState s;
+    s.transform.modelview = modelview;
+    s.transform.normalize = true; // object transforms may scale
+    s.viewport.rect = ViewportRect{0, 0, width, height};
+    s.depth.test_enabled = true;
+    s.depth.func = CompareFunc::Less;
+    s.fragment.fog = scene.fog;
+    s.fragment.blend = blend_of(scene, o);
+    s.fragment.dither = dither;
+    // Float buffers keep what the equations produce (HDR output); unorm formats clamp anyway.
+    s.fragment.clamp_fragment_color = false;
+    return s;
+}
+
+std::vector<Rgba> linear_top_first(const Framebuffer& fb) {
+    std::vector<Rgba> out;
+    out.reserve(static_cast<std::size_t>(fb.width()) * static_cast<std::size_t>(fb.height()));
+    for (int y = fb.height() - 1; y >= 0; --y)
+        for (int x = 0; x < fb.width(); ++x) out.push_back(fb.read_color(x, y));
+    return out;
+}
+
+int png_bit_depth(PixelFormat format) {
+    const PixelFormatInfo& info = pixel_format_info(format);
+    int bits = 0;
+    for (const ChannelLayout& c : info.channels) bits = std::max(bits, c.bits);
+    return bits > 8 ? 16 : 8;
 }
 
 } // namespace
@@ -45,38 +140,27 @@ UnsupportedFeature::UnsupportedFeature(std::string feature_, std::string field_)
       feature(std::move(feature_)), field(std::move(field_)) {}
 
 void check_renderable(const SceneDescription& scene) {
-    const OutputDesc& out = scene.output;
-    if (out.format.color_index()) throw UnsupportedFeature("colour-index mode", "output.format");
+    if (scene.output.format.color_index())
+        throw UnsupportedFeature("colour-index mode", "output.format");
     if (scene.color_index) throw UnsupportedFeature("colour-index mode", "color_index");
-    if (out.format.pixel_format != PixelFormat::Rgba8)
-        throw UnsupportedFeature("framebuffer format " + framebuffer_format_name(out.format),
-                                 "output.format");
-    if (out.encoding != OutputEncoding::Srgb) {
-        const char* name = out.encoding == OutputEncoding::Linear  ? "linear"
-                           : out.encoding == OutputEncoding::Gamma ? "gamma"
-                                                                   : "icc";
-        throw UnsupportedFeature(std::string("output encoding ") + name, "output.encoding");
-    }
-    if (out.samples != 1) throw UnsupportedFeature("accumulation antialiasing", "output.samples");
-    if (scene.fog.enabled) throw UnsupportedFeature("fog", "fog");
-    if (scene.blend.enabled) throw UnsupportedFeature("blending", "blend");
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const ObjectDesc& o = scene.objects[i];
-        if (o.texture) throw UnsupportedFeature("textures", object_field(i, "texture"));
-        if (o.blend && o.blend->enabled)
-            throw UnsupportedFeature("blending", object_field(i, "blend"));
-    }
 }
 
 RenderResult render_scene(const SceneDescription& scene, const RenderOptions& options) {
     check_renderable(scene);
     const auto start = std::chrono::steady_clock::now();
+    const OutputDesc& out = scene.output;
+    if (out.samples < 1 || out.samples > kMaxAccumSamples)
+        throw std::invalid_argument("output.samples " + std::to_string(out.samples) +
+                                    " is outside 1.." + std::to_string(kMaxAccumSamples));
 
     FrameSetup frame;
-    frame.width = checked_size(options.width.value_or(scene.output.width), "width");
-    frame.height = checked_size(options.height.value_or(scene.output.height), "height");
+    frame.width = checked_size(options.width.value_or(out.width), "width");
+    frame.height = checked_size(options.height.value_or(out.height), "height");
     frame.background = scene.background;
+    frame.format = out.format.pixel_format;
+    frame.samples = out.samples;
     frame.threads = options.threads;
+    frame.progress = options.progress;
     frame.projection = projection_matrix(scene.camera, double(frame.width) / frame.height);
     const Mat4 view = view_matrix(scene.camera);
     const auto eye_lights = eye_space_lights(scene, view);
@@ -86,26 +170,46 @@ RenderResult render_scene(const SceneDescription& scene, const RenderOptions& op
     std::vector<std::vector<DrawItem>> items;
     items.reserve(scene.objects.size());
     std::vector<DrawBatch> batches;
-    for (const ObjectDesc& o : scene.objects) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectDesc& o = scene.objects[i];
+        const std::string field = "objects[" + std::to_string(i) + "]";
         items.push_back(object_draw_items(o));
         const Mat4 modelview = view * model_matrix(o);
-        const ShadeModel shade = options.shade_model.value_or(shade_model_of(scene, o));
+        const SceneShadeModel shade = options.shade_model.value_or(shade_model_of(scene, o));
+        std::shared_ptr<const Texture> texture;
+        if (o.texture) texture = make_texture(*o.texture, field + ".texture");
         for (DrawItem& item : items.back()) {
             if (item.mesh.normals.size() != item.mesh.positions.size()) compute_normals(item.mesh);
             if (const std::string problem = mesh_problem(item.mesh); !problem.empty())
                 throw std::invalid_argument("object \"" + o.name + "\": " + problem);
             DrawBatch b;
             b.mesh = &item.mesh;
-            b.modelview = modelview;
-            b.lit = o.lighting;
-            if (o.lighting) b.lighting = lighting_params(scene, eye_lights, o, item);
-            b.shade = to_batch(shade);
+            b.state = base_state(scene, o, modelview, frame.width, frame.height, options.dither);
+            b.state.raster.shade_model = to_pipeline(shade);
+            b.state.lighting.enabled = o.lighting;
+            if (o.lighting)
+                b.state.lighting.prepared =
+                    prepare_lighting(lighting_params(scene, eye_lights, o, item));
+            if (texture) {
+                b.state.fragment.textures[0].texture = texture;
+                b.state.fragment.tex_env[0].mode = o.texture->env_mode;
+                b.state.fragment.tex_env[0].set_color(o.texture->env_color);
+                b.state.texture_units[0].enabled = true;
+                set_texgen(b.state.texture_units[0], o.texture->texgen, view);
+            }
             b.color = o.color;
-            batches.push_back(b);
+            batches.push_back(std::move(b));
             result.triangles += item.mesh.triangle_count();
         }
     }
-    result.image = scene_render_detail::draw_batches(frame, batches);
+    const scene_render_detail::Frame drawn = scene_render_detail::draw_frame(frame, batches);
+    result.fragments = drawn.fragments;
+    result.passes = frame.samples;
+    result.linear = linear_top_first(drawn.framebuffer);
+    EncodedOutput encoded =
+        encode_output(frame.width, frame.height, result.linear, out, png_bit_depth(frame.format));
+    result.image = std::move(encoded.image);
+    result.png = std::move(encoded.png);
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

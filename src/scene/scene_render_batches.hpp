@@ -1,36 +1,45 @@
 #pragma once
-// The seam between the scene side and the pipeline side of render_scene. scene.hpp and
-// render_state.hpp both declare candela::ShadeModel (and TexGenMode), so no translation unit can
-// include both: scene_render.cpp turns the description into these plain batches, and
-// scene_render_draw.cpp, which sees only the pipeline, draws them.
+// The seam between the scene side of render_scene (scene_render.cpp: a SceneDescription into
+// RenderStates and meshes) and the frame side (scene_render_draw.cpp: the framebuffer, the
+// accumulation passes, the fragment count).
 
-#include "candela/image_io.hpp"
-#include "candela/lighting.hpp"
+#include "candela/framebuffer.hpp"
 #include "candela/mesh.hpp"
+#include "candela/render_state.hpp"
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace candela::scene_render_detail {
 
-enum class BatchShade { Flat, Smooth, Phong };
-
 struct DrawBatch {
-    const Mesh* mesh = nullptr; ///< object space; must outlive draw_batches
-    Mat4 modelview;
-    LightingParams lighting;
-    bool lit = true;
-    BatchShade shade = BatchShade::Smooth;
-    Rgba color{1, 1, 1, 1}; ///< current colour where the mesh has no per-vertex colours
+    const Mesh* mesh = nullptr; ///< object space; must outlive draw_frame
+    RenderState state;          ///< everything but the projection (set per pass)
+    Rgba color{1, 1, 1, 1};     ///< current colour where the mesh has no per-vertex colours
 };
 
 struct FrameSetup {
     int width = 1, height = 1;
     Mat4 projection;
     Rgba background{0, 0, 0, 1};
+    PixelFormat format = PixelFormat::Rgba8;
+    int samples = 1; ///< > 1: jittered passes averaged in the accumulation buffer
     int threads = 0;
+    /// Called after every batch of every pass with (steps done, steps in all).
+    std::function<void(std::size_t, std::size_t)> progress;
 };
 
-/// Clears to the background, draws every batch in order, returns the colour plane top row first.
-Image draw_batches(const FrameSetup& frame, const std::vector<DrawBatch>& batches);
+struct Frame {
+    Framebuffer framebuffer;
+    std::size_t fragments = 0; ///< fragments that passed every test, summed over the passes
+};
+
+/// Sub-pixel offsets (in pixels, each in (-0.5, 0.5)) of pass 0 .. samples - 1: the Halton (2, 3)
+/// points, so every prefix is spread over the pixel; one sample is the centre (0, 0).
+std::vector<Vec2> jitter_offsets(int samples);
+
+/// Clears to the background, draws every batch in order (samples times, jittered, accumulated).
+Frame draw_frame(const FrameSetup& frame, const std::vector<DrawBatch>& batches);
 
 } // namespace candela::scene_render_detail

@@ -1,41 +1,17 @@
-// The pipeline side of render_scene: each batch as one indexed-triangle draw.
+// The frame side of render_scene: each batch as one indexed-triangle draw, repeated with a
+// jittered projection for accumulation antialiasing (the Red Book's accPerspective technique:
+// LOAD / ACCUM with 1/N per pass, RETURN 1), and the fragments counted through the stencil buffer.
 #include "scene_render_batches.hpp"
 
-#include "candela/framebuffer.hpp"
 #include "candela/pipeline.hpp"
-#include "candela/pipeline_lighting.hpp"
+#include "candela/transforms.hpp"
 
 namespace candela::scene_render_detail {
 namespace {
 
+static_assert(sizeof(Vec2) == 2 * sizeof(float), "Mesh texture coordinates are read as floats");
 static_assert(sizeof(Vec3) == 3 * sizeof(float), "Mesh positions are read as packed floats");
 static_assert(sizeof(Rgba) == 4 * sizeof(float), "Mesh colours are read as packed floats");
-
-ShadeModel to_pipeline(BatchShade s) {
-    switch (s) {
-    case BatchShade::Flat:
-        return ShadeModel::Flat;
-    case BatchShade::Phong:
-        return ShadeModel::Phong;
-    case BatchShade::Smooth:
-        break;
-    }
-    return ShadeModel::Smooth;
-}
-
-RenderState state_for(const FrameSetup& frame, const DrawBatch& batch) {
-    RenderState s;
-    s.transform.modelview = batch.modelview;
-    s.transform.projection = frame.projection;
-    s.transform.normalize = true; // object transforms may scale
-    s.viewport.rect = ViewportRect{0, 0, frame.width, frame.height};
-    s.depth.test_enabled = true;
-    s.depth.func = CompareFunc::Less;
-    s.raster.shade_model = to_pipeline(batch.shade);
-    s.lighting.enabled = batch.lit;
-    if (batch.lit) s.lighting.prepared = prepare_lighting(batch.lighting);
-    return s;
-}
 
 VertexStream stream_for(const DrawBatch& batch) {
     const Mesh& m = *batch.mesh;
@@ -48,22 +24,92 @@ VertexStream stream_for(const DrawBatch& batch) {
     else
         v.color =
             AttributeArray::value({batch.color.r, batch.color.g, batch.color.b, batch.color.a});
+    if (m.texcoords.size() == m.positions.size() && !m.texcoords.empty())
+        v.tex_coord[0] = AttributeArray::array(&m.texcoords.data()->x, 2);
     v.indices = m.indices;
     return v;
 }
 
+/// Every fragment that reaches the framebuffer adds one to its pixel's stencil value: the sum
+/// over the plane is the pass's fragment count (a pixel saturates at 255 fragments per pass).
+void count_fragments_in_stencil(RenderState& s) {
+    s.fragment.stencil.enabled = true;
+    for (StencilFace* f : {&s.fragment.stencil.front, &s.fragment.stencil.back}) {
+        f->func = CompareFunc::Always;
+        f->depth_pass = StencilOp::Incr;
+    }
+}
+
+std::size_t stencil_sum(const Framebuffer& fb) {
+    std::size_t sum = 0;
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) sum += fb.stencil(x, y);
+    return sum;
+}
+
+double radical_inverse(int i, int base) {
+    double result = 0, scale = 1.0 / base;
+    for (; i > 0; i /= base, scale /= base) result += (i % base) * scale;
+    return result;
+}
+
 } // namespace
 
-Image draw_batches(const FrameSetup& frame, const std::vector<DrawBatch>& batches) {
-    Framebuffer fb(frame.width, frame.height);
-    fb.clear_color(frame.background);
-    fb.clear_depth(1.0);
+std::vector<Vec2> jitter_offsets(int samples) {
+    std::vector<Vec2> out;
+    if (samples <= 1) return {Vec2{0, 0}};
+    for (int i = 1; i <= samples; ++i)
+        out.push_back({static_cast<float>(radical_inverse(i, 2) - 0.5),
+                       static_cast<float>(radical_inverse(i, 3) - 0.5)});
+    return out;
+}
+
+Frame draw_frame(const FrameSetup& frame, const std::vector<DrawBatch>& batches) {
+    FramebufferConfig config;
+    config.width = frame.width;
+    config.height = frame.height;
+    config.color = frame.format;
+    config.depth_bits = 24;
+    config.stencil_bits = 8;
+    config.accum_bits = frame.samples > 1 ? 16 : 0;
+    Frame out{Framebuffer(config), 0};
+    Framebuffer& fb = out.framebuffer;
     Renderer renderer(RendererOptions{frame.threads});
-    for (const DrawBatch& batch : batches) {
-        if (batch.mesh->indices.empty()) continue;
-        renderer.draw(state_for(frame, batch), PrimitiveType::Triangles, stream_for(batch), fb);
+
+    std::vector<VertexStream> streams;
+    std::vector<RenderState> states;
+    for (const DrawBatch& b : batches) {
+        streams.push_back(stream_for(b));
+        states.push_back(b.state);
+        count_fragments_in_stencil(states.back());
     }
-    return fb.to_image();
+    const std::vector<Vec2> jitter = jitter_offsets(frame.samples);
+    const std::size_t steps = jitter.size() * (batches.empty() ? 1 : batches.size());
+    std::size_t done = 0;
+    for (std::size_t pass = 0; pass < jitter.size(); ++pass) {
+        ClearRequest clear;
+        clear.color = clear.depth = clear.stencil = true;
+        clear.color_value = frame.background;
+        fb.clear(clear);
+        // Moving the image by (dx, dy) pixels is a translation of 2 dx / width in NDC.
+        const Mat4 projection =
+            translation(2 * jitter[pass].x / frame.width, 2 * jitter[pass].y / frame.height, 0) *
+            frame.projection;
+        for (std::size_t i = 0; i < batches.size(); ++i) {
+            if (!batches[i].mesh->indices.empty()) {
+                states[i].transform.projection = projection;
+                renderer.draw(states[i], PrimitiveType::Triangles, streams[i], fb);
+            }
+            if (frame.progress) frame.progress(++done, steps);
+        }
+        if (batches.empty() && frame.progress) frame.progress(++done, steps);
+        out.fragments += stencil_sum(fb);
+        if (frame.samples > 1)
+            fb.accum(pass == 0 ? AccumOp::Load : AccumOp::Accum, 1.0f / frame.samples, std::nullopt,
+                     ColorMask{});
+    }
+    if (frame.samples > 1) fb.accum(AccumOp::Return, 1.0f, std::nullopt, ColorMask{});
+    return out;
 }
 
 } // namespace candela::scene_render_detail

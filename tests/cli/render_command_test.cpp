@@ -79,12 +79,13 @@ TEST(CliRender, ShadeFlatDiffersFromSmooth) {
 }
 
 TEST(CliRender, UnsupportedFeatureIsBadInputAndWritesNothing) {
-    const auto path = fresh("fog.png");
-    const RunResult r =
-        run_candela({"render", example("fog-row.json"), "-o", path.string(), "--size", "96x72"});
+    const auto path = fresh("index.png");
+    const RunResult r = run_candela(
+        {"render", example("color-index-fog.json"), "-o", path.string(), "--size", "96x72"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("fog-row.json: fog: not supported by the renderer yet (docs/status.md)"),
+    EXPECT_NE(r.err.find("color-index-fog.json: colour-index mode (output.format): not supported "
+                         "by the renderer yet (docs/status.md)"),
               std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(path));

@@ -1,7 +1,8 @@
 // render_scene: the built-in gallery through the pipeline, shade-model overrides, and the
-// refusal of features the fragment stage does not have yet.
+// refusal of colour-index mode (the pipeline has no colour-index framebuffer yet).
 
 #include "candela/framebuffer.hpp"
+#include "candela/output_encoding.hpp"
 #include "candela/scene_draw.hpp"
 #include "candela/scene_render.hpp"
 
@@ -14,6 +15,11 @@ namespace candela::test {
 namespace {
 
 using Px = std::array<int, 3>;
+
+/// The 8-bit sRGB code of a linear value.
+int srgb(float linear) {
+    return static_cast<int>(encode_channel(OutputEncoding::Srgb, 0, linear) * 255 + 0.5);
+}
 
 Px pixel(const Image& im, int x, int y) { // y from the top
     const std::size_t at = (static_cast<std::size_t>(y) * im.width + x) * im.channels;
@@ -56,7 +62,8 @@ TEST(RenderScene, DefaultSceneIsAGalleryOfLitSpheresOnTheBackground) {
     for (const ObjectDesc& o : s.objects) triangles += build_shape_mesh(o.shape).triangle_count();
     EXPECT_EQ(r.triangles, triangles);
 
-    const int bg = to_unorm8(s.background.r);
+    // The framebuffer stores the background at 8 bits; the PNG gets that value sRGB-encoded.
+    const int bg = srgb(to_unorm8(s.background.r) / 255.0f);
     for (auto [x, y] : {std::pair{0, 0}, {95, 0}, {0, 71}, {95, 71}})
         EXPECT_EQ(pixel(r.image, x, y), (Px{bg, bg, bg})) << x << "," << y;
 
@@ -89,8 +96,8 @@ TEST(RenderScene, SphereCentreIsBrighterThanItsShadowedEdge) {
 TEST(RenderScene, ShadeModelOverrideChangesTheImage) {
     const SceneDescription s = default_scene();
     RenderOptions flat = small(), smooth = small();
-    flat.shade_model = ShadeModel::Flat;
-    smooth.shade_model = ShadeModel::Smooth;
+    flat.shade_model = SceneShadeModel::Flat;
+    smooth.shade_model = SceneShadeModel::Smooth;
     const Image a = render_scene(s, flat).image, b = render_scene(s, smooth).image;
     EXPECT_NE(a.samples, b.samples);
     // Same coverage: the background pixels agree.
@@ -105,7 +112,7 @@ TEST(RenderScene, UnlitObjectTakesItsColour) {
     s.objects = {o};
     s.background = {1, 0, 0, 1};
     const RenderResult r = render_scene(s, small());
-    EXPECT_EQ(pixel(r.image, 48, 36), (Px{51, 153, 255}));
+    EXPECT_EQ(pixel(r.image, 48, 36), (Px{srgb(0.2f), srgb(0.6f), 255}));
     EXPECT_EQ(pixel(r.image, 0, 0), (Px{255, 0, 0}));
 }
 
@@ -130,39 +137,14 @@ void expect_unsupported(const SceneDescription& s, const std::string& field,
     }
 }
 
-TEST(RenderScene, UnsupportedFeaturesAreRefusedByName) {
-    SceneDescription fog = default_scene();
-    fog.fog.enabled = true;
-    expect_unsupported(fog, "fog", "fog");
-
-    SceneDescription blend = default_scene();
-    blend.blend.enabled = true;
-    expect_unsupported(blend, "blend", "blending");
-
-    SceneDescription object_blend = default_scene();
-    object_blend.objects[3].blend = BlendState{};
-    object_blend.objects[3].blend->enabled = true;
-    expect_unsupported(object_blend, "objects[3].blend", "blending");
-
-    SceneDescription texture = default_scene();
-    texture.objects[1].texture = TextureDesc{};
-    expect_unsupported(texture, "objects[1].texture", "textures");
-
+TEST(RenderScene, ColourIndexModeIsRefusedByName) {
     SceneDescription index = default_scene();
     index.output.format.index_bits = 8;
     expect_unsupported(index, "output.format", "colour-index mode");
 
-    SceneDescription format = default_scene();
-    format.output.format.pixel_format = PixelFormat::Rgb565;
-    expect_unsupported(format, "output.format", "framebuffer format rgb565");
-
-    SceneDescription encoding = default_scene();
-    encoding.output.encoding = OutputEncoding::Gamma;
-    expect_unsupported(encoding, "output.encoding", "output encoding gamma");
-
-    SceneDescription samples = default_scene();
-    samples.output.samples = 4;
-    expect_unsupported(samples, "output.samples", "accumulation antialiasing");
+    SceneDescription palette = default_scene();
+    palette.color_index = ColorIndexDesc{};
+    expect_unsupported(palette, "color_index", "colour-index mode");
 }
 
 TEST(RenderScene, DisabledFogAndBlendSectionsAreFine) {

@@ -33,7 +33,7 @@ TEST(SceneReader, EmptyObjectIsTheDefaultScene) {
     EXPECT_EQ(s.output.width, 640);
     EXPECT_EQ(s.output.format, FramebufferFormat{});
     EXPECT_TRUE(s.lights.empty());
-    EXPECT_EQ(s.shade_model, ShadeModel::Smooth);
+    EXPECT_EQ(s.shade_model, SceneShadeModel::Smooth);
 }
 
 TEST(SceneReader, LightsTakeTheSpecDefaultsOfTheirIndex) {
@@ -89,7 +89,7 @@ TEST(SceneReader, ReadsEverySection) {
     EXPECT_TRUE(s.light_model.two_sided);
     EXPECT_EQ(s.light_model.color_control, ColorControl::SeparateSpecular);
     EXPECT_EQ(s.light_model.ambient, (Rgba{0.3f, 0.2f, 0.1f, 1}));
-    EXPECT_EQ(s.shade_model, ShadeModel::Flat);
+    EXPECT_EQ(s.shade_model, SceneShadeModel::Flat);
     EXPECT_TRUE(s.fog.enabled);
     EXPECT_EQ(s.fog.mode, FogMode::Exp2);
     EXPECT_EQ(s.fog.density, 0.3f);
@@ -116,7 +116,7 @@ TEST(SceneReader, ReadsEverySection) {
     const ObjectDesc& o = s.objects.at(0);
     EXPECT_EQ(o.name, "pot");
     EXPECT_EQ(std::get<TeapotParams>(o.shape), (TeapotParams{2, 5}));
-    EXPECT_EQ(o.shade_model, ShadeModel::Phong);
+    EXPECT_EQ(o.shade_model, SceneShadeModel::Phong);
     EXPECT_FALSE(o.lighting);
     EXPECT_EQ(o.color, (Rgba{1, 0.5f, 0.25f, 1}));
     EXPECT_TRUE(o.color_material.enabled);
