@@ -192,39 +192,48 @@ void register_render(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand(
         "render", "Render a scene file (docs/scene-format.md), or the built-in materials gallery");
-    cmd->add_option("SCENE", args->scene, "the scene file (JSON); none: the built-in gallery");
+    cmd->add_option("SCENE", args->scene, "the scene file (JSON); none: the built-in gallery")
+        ->type_name("FILE");
     cmd->add_option("-o,--output", args->output,
                     "the file to write: .png (encoded as below) or .pfm (linear float, for "
                     "HDR formats)")
+        ->type_name("FILE")
         ->capture_default_str();
-    cmd->add_option("--size", args->size, "WIDTHxHEIGHT, overriding output.width/height");
-    cmd->add_option("--shade", args->shade, "flat, smooth or phong, overriding every object's");
+    cmd->add_option("--size", args->size, "WIDTHxHEIGHT, overriding output.width/height")
+        ->type_name("WxH");
+    cmd->add_option("--shade", args->shade, "flat, smooth or phong, overriding every object's")
+        ->type_name("MODEL");
     cmd->add_option("--format", args->format,
                     "framebuffer format: rgba8, rgb565, rgba4444, rgb5a1, rgb10a2, rgba16, "
-                    "rgba16f, rgba32f, srgb8_alpha8, ...");
+                    "rgba16f, rgba32f, srgb8_alpha8, ...")
+        ->type_name("NAME");
     cmd->add_option("--samples", args->samples,
                     "antialiasing: N jittered passes averaged in the accumulation buffer")
-        ->check(CLI::Range(1, kMaxAccumSamples));
+        ->type_name("N")
+        ->check(CLI::Range(1, kMaxAccumSamples).description("(1..256)"));
     auto* srgb = cmd->add_flag("--srgb", args->srgb, "PNG samples sRGB-encoded (the default)");
     auto* linear = cmd->add_flag("--linear", args->linear, "PNG samples linear (gAMA 1.0)");
     auto* gamma = cmd->add_option("--gamma", args->gamma,
                                   "PNG samples for a display of this gamma: v^(1/G), a gAMA chunk")
-                      ->check(CLI::Range(0.1, 10.0));
+                      ->type_name("G")
+                      ->check(CLI::Range(0.1, 10.0).description("(0.1..10)"));
     auto* icc = cmd->add_option("--icc", args->icc,
                                 "PNG samples in this RGB ICC profile's space (lcms2), embedded")
-                    ->check(CLI::ExistingFile);
+                    ->type_name("FILE")
+                    ->check(CLI::ExistingFile.description(""));
     srgb->excludes(linear, gamma, icc);
     linear->excludes(gamma, icc);
     gamma->excludes(icc);
     cmd->add_flag("--no-dither", args->no_dither, "turn GL's DITHER off (it starts on)");
     cmd->add_option("--threads", args->threads, "worker threads (0: CANDELA_THREADS, default 1)")
-        ->check(CLI::Range(0, 64));
+        ->type_name("N")
+        ->check(CLI::Range(0, 64).description("(0..64)"));
     cmd->add_flag("-q,--quiet", args->quiet, "no summary line and no progress bar");
     cmd->footer("Without SCENE: the materials of Table 3.1 under three lights. Options override "
                 "the scene's output section.\nExamples:\n"
                 "  candela render examples/scenes/fog-row.json -o fog.png --samples 8\n"
                 "  candela render scene.json --format rgba16f -o scene.pfm\n"
-                "  candela render --format rgb565 --gamma 2.2 -o gallery.png");
+                "  candela render --format rgb565 --gamma 2.2 -o gallery.png\n");
     cmd->callback([args] { run_render(*args); });
 }
 

@@ -10,10 +10,17 @@ namespace candela::cli {
 /// Exit status for bad input (unknown colour space, malformed value, unreadable file).
 inline constexpr int kExitBadInput = 2;
 
-/// Report bad input from inside a subcommand: CLI11 prints the message on stderr and main turns
-/// it into kExitBadInput. Nothing may have been written to stdout before.
+/// Bad input found by a subcommand (not a usage error): main prints the message alone, without
+/// CLI11's "Run with --help" hint, which would not help with a bad scene file.
+struct BadInput : CLI::ValidationError {
+    explicit BadInput(std::string message)
+        : CLI::ValidationError("BadInput", std::move(message), CLI::ExitCodes::ValidationError) {}
+};
+
+/// Report bad input from inside a subcommand: main prints the message on stderr and turns it
+/// into kExitBadInput. Nothing may have been written to stdout before.
 [[noreturn]] inline void fail_bad_input(const std::string& message) {
-    throw CLI::ValidationError(message);
+    throw BadInput(message);
 }
 
 /// `candela color VALUE --from SPACE --to SPACE[,SPACE...] [--json]` (cmd_color.cpp).

@@ -8,6 +8,10 @@ int main(int argc, char** argv) {
                  "and lighting pipeline"};
     app.set_version_flag("--version", candela::version_string());
     app.require_subcommand(1);
+    app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+        if (e.get_name() == "BadInput") return std::string(e.what()) + "\n";
+        return CLI::FailureMessage::simple(a, e);
+    });
     candela::cli::register_color(app);
     candela::cli::register_figure(app);
     candela::cli::register_materials(app);

@@ -4,10 +4,12 @@
 
 #include "candela/output_encoding.hpp"
 #include "candela/pipeline_lighting.hpp"
+#include "candela/pixel_format.hpp"
 #include "candela/scene_draw.hpp"
 #include "scene_render_batches.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 namespace candela {
@@ -35,9 +37,17 @@ int checked_size(int value, const char* what) {
     return value;
 }
 
-/// The PNG's top row is t = 1: image row height-1-j becomes texture row j. Samples are
-/// sRGB-encoded (what an image editor saves), so the texture is SRGB8(_ALPHA8) / SLUMINANCE8 and
-/// filters run on linear values, as the framebuffer holds them.
+/// A PNG colour sample (sRGB-encoded) as the linear value TextureImage takes.
+float decode_sample(std::uint16_t s, int bit_depth) {
+    if (bit_depth == 8) return srgb8_decode(static_cast<std::uint8_t>(s));
+    const double v = s / 65535.0;
+    return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+}
+
+/// The PNG's top row is t = 1: image row height-1-j becomes texture row j. Colour samples are
+/// sRGB-encoded (what an image editor saves), so the texture is SRGB8(_ALPHA8) / SLUMINANCE8
+/// (8-bit codes survive exactly) and filters run on linear values, as the framebuffer holds them.
+/// Alpha is linear.
 std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::string& field) {
     if (!d.image)
         throw std::invalid_argument(field + ": " + d.path.string() +
@@ -50,7 +60,11 @@ std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::str
         for (int i = 0; i < im.width; ++i) {
             const int y = im.height - 1 - j;
             float v[4] = {0, 0, 0, 1};
-            for (int c = 0; c < im.channels; ++c) v[c] = im.at(i, y, c) / max;
+            for (int c = 0; c < im.channels; ++c) {
+                const bool alpha_sample = c == (im.channels <= 2 ? 1 : 3);
+                v[c] = alpha_sample ? im.at(i, y, c) / max
+                                    : decode_sample(im.at(i, y, c), im.bit_depth);
+            }
             Rgba t;
             if (im.channels <= 2) // grey, grey + alpha
                 t = {v[0], v[0], v[0], im.channels == 2 ? v[1] : 1.0f};
