@@ -18,9 +18,10 @@ fi
 rm -f "$root"/build/fuzz/crash-* "$root"/build/fuzz/leak-* "$root"/build/fuzz/timeout-* \
   "$root"/build/fuzz/oom-*
 # run.sh builds and fuzzes; libFuzzer exits non-zero on any finding. The outer timeout is a
-# guard against a hang in the build or the fuzzer itself (libFuzzer's own -timeout is per input).
+# guard against a hang in the build or the fuzzer itself (libFuzzer's own -timeout is per input);
+# a cold build of the instrumented library takes 10-20 min on two busy cores.
 status=0
-timeout --kill-after=30 $((seconds + 900)) "$root/fuzz/run.sh" "$seconds" || status=$?
+timeout --kill-after=30 $((seconds + 3600)) "$root/fuzz/run.sh" "$seconds" || status=$?
 shopt -s nullglob
 findings=("$root"/build/fuzz/crash-* "$root"/build/fuzz/leak-* "$root"/build/fuzz/timeout-* \
   "$root"/build/fuzz/oom-*)
