@@ -27,6 +27,8 @@ struct BadInput : CLI::ValidationError {
 void register_color(CLI::App& app);
 /// `candela figure NAME -o FILE.png` (cmd_figure.cpp).
 void register_figure(CLI::App& app);
+/// `candela figures [-o DIR]`: every figure of the chapter (cmd_figures.cpp).
+void register_figures(CLI::App& app);
 /// `candela materials`: the materials tables and the heuristics checker (cmd_materials.cpp).
 void register_materials(CLI::App& app);
 /// `candela render [SCENE.json] [-o OUT.png]`: a scene through the pipeline (cmd_render.cpp).

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     });
     candela::cli::register_color(app);
     candela::cli::register_figure(app);
+    candela::cli::register_figures(app);
     candela::cli::register_materials(app);
     candela::cli::register_render(app);
 

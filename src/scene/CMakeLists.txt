@@ -21,6 +21,7 @@ target_sources(candela PRIVATE
   scene_render.cpp
   scene_render_draw.cpp
   output_encoding.cpp
+  chapter_figures.cpp
   pfm.cpp)
 target_link_libraries(candela PRIVATE PNG::PNG tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 # lcms2 by its library name (Debian liblcms2-dev): consumers of the installed package link it
