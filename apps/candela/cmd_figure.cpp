@@ -64,7 +64,8 @@ void run_figure(const FigureArgs& args) {
 
 void register_figure(CLI::App& app) {
     auto args = std::make_shared<FigureArgs>();
-    CLI::App* cmd = app.add_subcommand("figure", "Draw one of the chapter's figures as a PNG");
+    CLI::App* cmd = app.add_subcommand(
+        "figure", "Draw one figure with its own options (gamma); `figures` draws them all");
     cmd->add_option("NAME", args->name, "the figure: " + figure_names())->required();
     cmd->add_option("-o,--output", args->output, "the PNG file to write")->required();
     cmd->add_option("--gamma", args->gamma.display_gamma,

@@ -72,8 +72,13 @@ void register_figures(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--only", args->only, "only these figures: " + names())->type_name("NAME");
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing but problems");
-    cmd->footer("Figures that need what the renderer does not have yet (colour-index mode) are "
-                "reported on stderr as NOT PRODUCED; the others are still written.\n");
+    std::string footer = "Figures:\n";
+    for (const ChapterFigure& f : chapter_figures())
+        footer += "  " + f.name + std::string(18 - std::min<std::size_t>(17, f.name.size()), ' ') +
+                  f.file + (f.draw ? "" : " (not produced yet: colour-index mode)") + "\n";
+    footer += "Figures that need what the renderer does not have yet are reported on stderr as NOT "
+              "PRODUCED; the others are still written.\n";
+    cmd->footer(footer);
     cmd->callback([args] { run_figures(*args); });
 }
 
