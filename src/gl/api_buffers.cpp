@@ -226,5 +226,14 @@ void* GLAPIENTRY glMapBufferARB(GLenum t, GLenum a) {
 GLboolean GLAPIENTRY glUnmapBufferARB(GLenum t) {
     return glUnmapBuffer(t);
 }
+void GLAPIENTRY glGetBufferSubDataARB(GLenum t, GLintptrARB o, GLsizeiptrARB s, void* d) {
+    glGetBufferSubData(t, o, s, d);
+}
+void GLAPIENTRY glGetBufferParameterivARB(GLenum t, GLenum pname, GLint* params) {
+    glGetBufferParameteriv(t, pname, params);
+}
+void GLAPIENTRY glGetBufferPointervARB(GLenum t, GLenum pname, void** params) {
+    glGetBufferPointerv(t, pname, params);
+}
 
 } // extern "C"

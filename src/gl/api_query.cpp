@@ -184,6 +184,8 @@ int hint_slot(GLenum target) {
         return 4;
     case GL_PHONG_HINT_WIN:
         return 5;
+    case GL_GENERATE_MIPMAP_HINT: // SGIS_generate_mipmap: Candela's box filter either way
+        return 6;
     default:
         return -1;
     }

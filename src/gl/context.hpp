@@ -100,7 +100,7 @@ class Context {
     CurrentAttributes current; // glColor, glNormal, ...
     ClearValues clear_values;
     std::string extensions; // GL_EXTENSIONS of this context
-    std::array<GLenum, 6> hints{GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE,
+    std::array<GLenum, 7> hints{GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE,
                                 GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE}; // glHint, by hint_slot
     Immediate immediate;                                                   // Begin/End accumulator
     PixelStoreModes pack, unpack;                                          // glPixelStore

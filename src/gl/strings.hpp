@@ -7,8 +7,19 @@ inline constexpr const char* kVendorString = "Candela";
 inline constexpr const char* kRendererString = "Candela software rasterizer";
 /// The GL version of the entry points that are implemented; see docs/status.md for the gaps.
 inline constexpr const char* kVersionString = "1.1 Candela 0.1.0";
+/// Each name is here only when its entry points, enums and behaviour all work (tests in
+/// tests/gl/); GL 1.2-1.5 features appear as their extensions while GL_VERSION stays 1.1.
 inline constexpr const char* kExtensionsString =
-    "GL_EXT_provoking_vertex GL_ARB_provoking_vertex GL_EXT_separate_specular_color "
+    "GL_ARB_multitexture GL_ARB_transpose_matrix GL_ARB_texture_cube_map GL_EXT_texture_cube_map "
+    "GL_ARB_texture_env_add GL_EXT_texture_env_add GL_ARB_texture_env_combine "
+    "GL_EXT_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
+    "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_SGIS_texture_edge_clamp "
+    "GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_EXT_bgra GL_EXT_rescale_normal "
+    "GL_EXT_separate_specular_color GL_EXT_secondary_color GL_EXT_fog_coord GL_EXT_blend_color "
+    "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_func_separate "
+    "GL_EXT_stencil_wrap GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object "
+    "GL_ARB_point_parameters GL_EXT_point_parameters GL_ARB_window_pos GL_MESA_window_pos "
+    "GL_ARB_color_buffer_float GL_EXT_provoking_vertex GL_ARB_provoking_vertex "
     "GL_WIN_phong_shading";
 
 } // namespace candela::gl

@@ -3,9 +3,12 @@ candela_add_test(test_gl LABEL gl
           generated_test.cpp lists_attrib_test.cpp color_index_test.cpp
           evaluators_test.cpp feedback_test.cpp
           pixels_test.cpp # pixel rectangles
-          raster_ops_test.cpp client_attrib_copy_test.cpp
+          raster_ops_test.cpp client_attrib_copy_test.cpp extensions_test.cpp
   LIBS candela_gl)
-target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}")
+target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}"
+                                           CANDELA_GL_LIBRARY="$<TARGET_FILE:candela-gl>")
+target_link_libraries(test_gl PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(test_gl candela-gl)
 add_subdirectory(mesa)
 
 # Colour-index mode (no Mesa oracle): the color_index example against its reviewed image.
