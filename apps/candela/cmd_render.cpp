@@ -108,8 +108,10 @@ void apply_overrides(const RenderArgs& args, OutputKind kind, SceneDescription& 
 
 const char* encoding_name(const OutputDesc& out) {
     switch (out.encoding) {
+    case OutputEncoding::Display:
+        return "display";
     case OutputEncoding::Srgb:
-        return "sRGB";
+        return "sRGB-corrected";
     case OutputEncoding::Linear:
         return "linear";
     case OutputEncoding::Gamma:
@@ -211,7 +213,11 @@ void register_render(CLI::App& app) {
                     "antialiasing: N jittered passes averaged in the accumulation buffer")
         ->type_name("N")
         ->check(CLI::Range(1, kMaxAccumSamples).description("(1..256)"));
-    auto* srgb = cmd->add_flag("--srgb", args->srgb, "PNG samples sRGB-encoded (the default)");
+    // Without an encoding flag the framebuffer's values are written as they are (tagged sRGB):
+    // the picture a GL program shows on a monitor (OutputEncoding::Display).
+    auto* srgb = cmd->add_flag("--srgb", args->srgb,
+                               "gamma-correct: take the values as linear light and apply the sRGB "
+                               "curve (default: the values as a GL window shows them)");
     auto* linear = cmd->add_flag("--linear", args->linear, "PNG samples linear (gAMA 1.0)");
     auto* gamma = cmd->add_option("--gamma", args->gamma,
                                   "PNG samples for a display of this gamma: v^(1/G), a gAMA chunk")

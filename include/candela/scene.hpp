@@ -146,12 +146,16 @@ std::string framebuffer_format_name(FramebufferFormat format);
 /// Every accepted name, for help texts and messages.
 std::vector<std::string> framebuffer_format_names();
 
-enum class OutputEncoding { Srgb, Linear, Gamma, Icc };
+/// How the PNG's samples come from the framebuffer's values. Display (the default) writes them
+/// as they are, tagged sRGB: the picture a GL program shows on a monitor, where the lighting
+/// equation's results go to the screen uncorrected. Srgb gamma-corrects: the values are taken as
+/// linear light and the sRGB curve applied (brighter midtones; the chapter's gamma correction).
+enum class OutputEncoding { Display, Srgb, Linear, Gamma, Icc };
 
 struct OutputDesc {
     int width = 640, height = 480;
     FramebufferFormat format;
-    OutputEncoding encoding = OutputEncoding::Srgb;
+    OutputEncoding encoding = OutputEncoding::Display;
     double gamma = 2.2;                 ///< encoding gamma (Gamma): stored = linear^(1/gamma)
     std::string icc_profile;            ///< as written (Icc)
     std::filesystem::path icc_path;     ///< resolved against the scene's folder

@@ -93,6 +93,7 @@ double encode_channel(OutputEncoding encoding, double gamma, double linear) {
         return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
     case OutputEncoding::Gamma:
         return std::pow(v, 1 / gamma);
+    case OutputEncoding::Display:
     case OutputEncoding::Linear:
     case OutputEncoding::Icc:
         break;
@@ -125,6 +126,7 @@ EncodedOutput encode_output(int width, int height, std::span<const Rgba> linear,
         out.image.samples[4 * i + 3] = to_code(c.a, bit_depth);
     }
     switch (output.encoding) {
+    case OutputEncoding::Display: // the values as shown on an sRGB monitor
     case OutputEncoding::Srgb:
         out.png.srgb = true;
         break;

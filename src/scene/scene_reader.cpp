@@ -49,7 +49,8 @@ constexpr EnumName<BlendEquation> kBlendEquations[] = {
     {"reverse_subtract", BlendEquation::ReverseSubtract},
     {"min", BlendEquation::Min},
     {"max", BlendEquation::Max}};
-constexpr EnumName<OutputEncoding> kEncodings[] = {{"srgb", OutputEncoding::Srgb},
+constexpr EnumName<OutputEncoding> kEncodings[] = {{"display", OutputEncoding::Display},
+                                                   {"srgb", OutputEncoding::Srgb},
                                                    {"linear", OutputEncoding::Linear},
                                                    {"gamma", OutputEncoding::Gamma},
                                                    {"icc", OutputEncoding::Icc}};

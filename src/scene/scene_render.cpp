@@ -44,11 +44,14 @@ float decode_sample(std::uint16_t s, int bit_depth) {
     return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
 }
 
-/// The PNG's top row is t = 1: image row height-1-j becomes texture row j. Colour samples are
-/// sRGB-encoded (what an image editor saves), so the texture is SRGB8(_ALPHA8) / SLUMINANCE8
-/// (8-bit codes survive exactly) and filters run on linear values, as the framebuffer holds them.
-/// Alpha is linear.
-std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::string& field) {
+/// The PNG's top row is t = 1: image row height-1-j becomes texture row j. With the `display`
+/// encoding the framebuffer holds displayed values, so the PNG's samples go in as they are (an
+/// RGBA8 texture, as a GL program loads it). With the gamma-correcting encodings it holds linear
+/// light: the samples are sRGB-encoded (what an image editor saves), so the texture is
+/// SRGB8(_ALPHA8) / SLUMINANCE8 (8-bit codes survive exactly) and filters run on linear values.
+/// Alpha is linear either way.
+std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::string& field,
+                                            bool linear_light) {
     if (!d.image)
         throw std::invalid_argument(field + ": " + d.path.string() +
                                     " was not loaded (scene read without files)");
@@ -62,8 +65,8 @@ std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::str
             float v[4] = {0, 0, 0, 1};
             for (int c = 0; c < im.channels; ++c) {
                 const bool alpha_sample = c == (im.channels <= 2 ? 1 : 3);
-                v[c] = alpha_sample ? im.at(i, y, c) / max
-                                    : decode_sample(im.at(i, y, c), im.bit_depth);
+                v[c] = alpha_sample || !linear_light ? im.at(i, y, c) / max
+                                                     : decode_sample(im.at(i, y, c), im.bit_depth);
             }
             Rgba t;
             if (im.channels <= 2) // grey, grey + alpha
@@ -78,7 +81,10 @@ std::shared_ptr<const Texture> make_texture(const TextureDesc& d, const std::str
                                 ? (alpha ? BaseFormat::LuminanceAlpha : BaseFormat::Luminance)
                                 : (alpha ? BaseFormat::Rgba : BaseFormat::Rgb);
     auto tex = std::make_shared<Texture>(TextureTarget::Texture2D);
-    tex->set_image(0, TextureImage(im.width, im.height, {base, TexelPrecision::Srgb8}, texels));
+    const TexelPrecision precision =
+        linear_light ? TexelPrecision::Srgb8
+                     : (im.bit_depth == 16 ? TexelPrecision::Float32 : TexelPrecision::Bits8);
+    tex->set_image(0, TextureImage(im.width, im.height, {base, precision}, texels));
     tex->set_params(d.sampler);
     if (uses_mipmaps(d.sampler.min_filter)) tex->generate_mipmaps();
     if (!tex->complete())
@@ -191,7 +197,9 @@ RenderResult render_scene(const SceneDescription& scene, const RenderOptions& op
         const Mat4 modelview = view * model_matrix(o);
         const SceneShadeModel shade = options.shade_model.value_or(shade_model_of(scene, o));
         std::shared_ptr<const Texture> texture;
-        if (o.texture) texture = make_texture(*o.texture, field + ".texture");
+        if (o.texture)
+            texture = make_texture(*o.texture, field + ".texture",
+                                   scene.output.encoding != OutputEncoding::Display);
         for (DrawItem& item : items.back()) {
             if (item.mesh.normals.size() != item.mesh.positions.size()) compute_normals(item.mesh);
             if (const std::string problem = mesh_problem(item.mesh); !problem.empty())

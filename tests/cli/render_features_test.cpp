@@ -100,16 +100,23 @@ TEST(RenderFeatures, TexturedQuadShowsThePngTopRowAtTheTop) {
     t.sampler.mag_filter = MagFilter::Nearest;
 
     SceneDescription s = flat_scene(16, 16);
-    // sRGB storage: the PNG's sRGB codes survive decode, framebuffer and encode unchanged.
-    s.output.format.pixel_format = PixelFormat::Srgb8Alpha8;
     ObjectDesc o = quad(-1, 1, -1, 1, 0, {1, 1, 1, 1});
     o.texture = t;
     s.objects = {o};
-    const RenderResult r = render_scene(s, no_dither());
-    const auto px = [&](int x, int y, int c) { return int(r.image.at(x, y, c)); };
-    for (auto [x, y, tx, ty] :
-         {std::array{3, 3, 0, 0}, {12, 3, 1, 0}, {3, 12, 0, 1}, {12, 12, 1, 1}})
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(px(x, y, c), texels[ty][tx][c]) << x << "," << y;
+    // display (the default): the PNG's codes go in and come out unchanged, as in a GL program.
+    for (OutputEncoding e : {OutputEncoding::Display, OutputEncoding::Srgb}) {
+        s.output.encoding = e;
+        // srgb: the texture is decoded from sRGB and the output re-encoded; sRGB storage keeps
+        // the 8-bit codes exact through the framebuffer.
+        s.output.format.pixel_format =
+            e == OutputEncoding::Srgb ? PixelFormat::Srgb8Alpha8 : PixelFormat::Rgba8;
+        const RenderResult r = render_scene(s, no_dither());
+        const auto px = [&](int x, int y, int c) { return int(r.image.at(x, y, c)); };
+        for (auto [x, y, tx, ty] :
+             {std::array{3, 3, 0, 0}, {12, 3, 1, 0}, {3, 12, 0, 1}, {12, 12, 1, 1}})
+            for (int c = 0; c < 3; ++c)
+                EXPECT_EQ(px(x, y, c), texels[ty][tx][c]) << x << "," << y << " " << int(e);
+    }
 }
 
 TEST(RenderFeatures, AlphaBlendOverAnOpaqueQuad) {
@@ -258,6 +265,7 @@ TEST(RenderFeatures, IccEncodingIntoAWiderGamutRoundTripsThroughLcms) {
     EXPECT_EQ(r.png.icc_profile, bytes);
     // Wider gamut: the same green needs a smaller green code than in sRGB.
     SceneDescription plain = colour_patch(c);
+    plain.output.encoding = OutputEncoding::Srgb;
     EXPECT_LT(r.image.at(1, 1, 1), render_scene(plain, no_dither()).image.at(1, 1, 1));
     const auto to8 = [&](int ch) { return static_cast<std::uint8_t>(r.image.at(1, 1, ch) / 257); };
     const auto back = decode_with(adobe, {to8(0), to8(1), to8(2)});
@@ -267,8 +275,19 @@ TEST(RenderFeatures, IccEncodingIntoAWiderGamutRoundTripsThroughLcms) {
     EXPECT_NEAR(back[2], c.b, 0.006);
 }
 
+TEST(RenderFeatures, DisplayEncodingIsTheDefaultAndWritesTheValues) {
+    SceneDescription s = colour_patch({0.2f, 0.002f, 1, 1});
+    EXPECT_EQ(s.output.encoding, OutputEncoding::Display);
+    const RenderResult r = render_scene(s, no_dither());
+    EXPECT_TRUE(r.png.srgb); // shown as an sRGB monitor shows a GL window's values
+    EXPECT_EQ(r.image.at(1, 1, 0), std::lround(0.2 * 65535));
+    EXPECT_EQ(r.image.at(1, 1, 1), std::lround(0.002 * 65535));
+    EXPECT_EQ(r.image.at(1, 1, 2), 65535);
+}
+
 TEST(RenderFeatures, SrgbEncodingMatchesTheFormula) {
     SceneDescription s = colour_patch({0.2f, 0.002f, 1, 1});
+    s.output.encoding = OutputEncoding::Srgb;
     const RenderResult r = render_scene(s, no_dither());
     EXPECT_TRUE(r.png.srgb);
     const double v = 1.055 * std::pow(double(std::lround(0.2 * 65535)) / 65535, 1 / 2.4) - 0.055;

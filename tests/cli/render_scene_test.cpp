@@ -16,9 +16,9 @@ namespace {
 
 using Px = std::array<int, 3>;
 
-/// The 8-bit sRGB code of a linear value.
+/// The 8-bit PNG code of a framebuffer value under the default encoding (display: unchanged).
 int srgb(float linear) {
-    return static_cast<int>(encode_channel(OutputEncoding::Srgb, 0, linear) * 255 + 0.5);
+    return static_cast<int>(encode_channel(OutputDesc{}.encoding, 0, linear) * 255 + 0.5);
 }
 
 Px pixel(const Image& im, int x, int y) { // y from the top
