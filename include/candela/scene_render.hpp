@@ -48,7 +48,7 @@ struct RenderResult {
     double seconds = 0;        ///< wall time of building meshes, drawing and encoding
 };
 
-/// Throws UnsupportedFeature (colour-index mode) or nothing.
+/// Throws UnsupportedFeature (a colour-index format other than index8 / index12) or nothing.
 void check_renderable(const SceneDescription& scene);
 
 /// Renders every object, lights in eye space, depth test LESS, normalize on, the background as

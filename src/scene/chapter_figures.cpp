@@ -5,6 +5,8 @@
 
 #include "candela/figures.hpp"
 #include "candela/fixed/biased.hpp"
+#include "candela/output_encoding.hpp"
+#include "candela/scene_draw.hpp"
 #include "candela/scene_render.hpp"
 
 #include <algorithm>
@@ -359,6 +361,74 @@ Image figure_bit_depth() {
     return compose_panels(panels, 1, 12);
 }
 
+// Colour-index mode with fog: five spheres receding into haze in an 8-bit index buffer, and the
+// palette below them (entries 16 .. 95). Each sphere is lit through the ramp 16 .. 47 (ambient,
+// diffuse and specular colour indexes 16, 38, 47; 2.14.5); fog adds (1 - f) * FOG_INDEX to the
+// lit index (3.10, FOG_INDEX 48), so a lit index walks on through the ramp 48 .. 63 toward the
+// haze colour and, fully fogged, lands in 64 .. 95, all haze (also the clear index).
+Image figure_color_index_fog() {
+    constexpr Rgba kHaze{0.6f, 0.62f, 0.68f, 1};
+    constexpr Rgba kLitDark{0.03f, 0.008f, 0.004f, 1}, kLitBright{1, 0.6f, 0.42f, 1};
+    SceneDescription s;
+    s.camera.position = {0, 1, 4.5f};
+    s.camera.target = {-1.2f, 0, -8};
+    s.camera.fov = 42;
+    s.camera.z_near = 0.5f;
+    s.camera.z_far = 40;
+    s.lights = {light({-0.2f, 1, 0.9f, 0})};
+    s.output.width = 480;
+    s.output.height = 240;
+    s.output.format.index_bits = 8;
+    ColorIndexDesc palette;
+    palette.entries = {kBlack};
+    palette.ramps = {
+        {16, 32, kLitDark, kLitBright}, {48, 16, kLitBright, kHaze}, {64, 32, kHaze, kHaze}};
+    palette.clear_index = 64;
+    s.color_index = palette;
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 4;
+    s.fog.end = 28;
+    s.fog.index = 48;
+    Material m;
+    m.ambient_index = 16;
+    m.diffuse_index = 36;
+    m.specular_index = 47;
+    m.shininess = 40;
+    for (int i = 0; i < 5; ++i) {
+        ObjectDesc o = sphere(m);
+        o.shape = SphereParams{0.8f, 48, 24};
+        o.transform = {translate(1.6f - 2.3f * float(i), 0, -1 - 3.4f * float(i))};
+        s.objects.push_back(o);
+    }
+    const RenderResult r = render_scene(s);
+    // The palette strip: entries 16 .. 95, 6 pixels each, encoded as the render is (sRGB).
+    const Palette p = make_palette(s);
+    constexpr int kFirst = 16, kCount = 80, kCell = 6, kStrip = 24;
+    Image strip(kCount * kCell, kStrip, 3);
+    for (int x = 0; x < strip.width; ++x) {
+        const Rgba e = p.at(static_cast<std::uint32_t>(kFirst + x / kCell));
+        const float rgb[3] = {e.r, e.g, e.b};
+        for (int y = 0; y < strip.height; ++y)
+            for (int c = 0; c < 3; ++c)
+                strip.at(x, y, c) = static_cast<std::uint16_t>(
+                    std::lround(encode_channel(OutputEncoding::Srgb, 2.2, rgb[c]) * 255));
+    }
+    // The render above the strip, on white with a 12-pixel margin.
+    constexpr int kGap = 12;
+    Image page(r.image.width + 2 * kGap, r.image.height + kStrip + 3 * kGap, 3);
+    std::fill(page.samples.begin(), page.samples.end(), std::uint16_t{255});
+    for (int y = 0; y < r.image.height; ++y)
+        for (int x = 0; x < r.image.width; ++x)
+            for (int c = 0; c < 3; ++c) page.at(kGap + x, kGap + y, c) = r.image.at(x, y, c);
+    const int strip_x = kGap + (r.image.width - strip.width) / 2;
+    for (int y = 0; y < strip.height; ++y)
+        for (int x = 0; x < strip.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                page.at(strip_x + x, 2 * kGap + r.image.height + y, c) = strip.at(x, y, c);
+    return page;
+}
+
 } // namespace
 
 Image compose_panels(const std::vector<Image>& panels, int columns, int gap) {
@@ -418,9 +488,10 @@ const std::vector<ChapterFigure>& chapter_figures() {
         {"bit-depth", "ramp-4-5-6-8-bits.png",
          "one ramp stored at 4, 5, 6 and 8 bits per component (top to bottom)", "",
          figure_bit_depth},
-        {"color-index-fog", "color-index-fog.png", "colour-index mode with fog",
-         "needs colour-index framebuffers, which the pipeline does not have yet (docs/status.md)",
-         nullptr},
+        {"color-index-fog", "color-index-fog.png",
+         "colour-index mode with fog: lit spheres (index ramp 16..47) receding into haze as fog "
+         "adds up to FOG_INDEX 48 to the index; the palette 16..95 below",
+         "", figure_color_index_fog},
     };
     return figures;
 }

@@ -154,13 +154,48 @@ UnsupportedFeature::UnsupportedFeature(std::string feature_, std::string field_)
       feature(std::move(feature_)), field(std::move(field_)) {}
 
 void check_renderable(const SceneDescription& scene) {
-    if (scene.output.format.color_index())
-        throw UnsupportedFeature("colour-index mode", "output.format");
-    if (scene.color_index) throw UnsupportedFeature("colour-index mode", "color_index");
+    const int bits = scene.output.format.index_bits;
+    if (scene.output.format.color_index() && bits != 8 && bits != 12)
+        throw UnsupportedFeature("colour-index buffers of " + std::to_string(bits) +
+                                     " bits (the framebuffer has 8 or 12)",
+                                 "output.format");
 }
+
+namespace {
+
+/// What colour-index mode has no use for (GL skips it: 3.8.16, 4.1.8, 4.2.4) is an error rather
+/// than silently dropped, naming the field.
+void check_index_scene(const SceneDescription& scene) {
+    if (scene.output.samples > 1)
+        throw std::invalid_argument("output.samples " + std::to_string(scene.output.samples) +
+                                    ": colour-index mode has no accumulation buffer (use 1)");
+    if (scene.blend.enabled)
+        throw std::invalid_argument("blend: colour-index mode does not blend (GL 4.1.8)");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectDesc& o = scene.objects[i];
+        const std::string field = "objects[" + std::to_string(i) + "]";
+        if (!o.lighting)
+            throw std::invalid_argument(
+                field + ".lighting: an unlit object in colour-index mode needs a colour index, "
+                        "which the scene format has no field for");
+        if (o.texture)
+            throw std::invalid_argument(field +
+                                        ".texture: colour-index mode has no texturing (3.8.16)");
+        if (o.color_material.enabled)
+            throw std::invalid_argument(
+                field + ".color_material: colour-index lighting uses the material's "
+                        "color_indexes only (2.14.5)");
+        if (o.blend && o.blend->enabled)
+            throw std::invalid_argument(field + ".blend: colour-index mode does not blend");
+    }
+}
+
+} // namespace
 
 RenderResult render_scene(const SceneDescription& scene, const RenderOptions& options) {
     check_renderable(scene);
+    const bool index_mode = scene.output.format.color_index();
+    if (index_mode) check_index_scene(scene);
     const auto start = std::chrono::steady_clock::now();
     const OutputDesc& out = scene.output;
     if (out.samples < 1 || out.samples > kMaxAccumSamples)
@@ -173,6 +208,11 @@ RenderResult render_scene(const SceneDescription& scene, const RenderOptions& op
     frame.background = scene.background;
     frame.format = out.format.pixel_format;
     frame.samples = out.samples;
+    if (index_mode) {
+        frame.index_bits = out.format.index_bits;
+        frame.palette = make_palette(scene);
+        if (scene.color_index) frame.clear_index = scene.color_index->clear_index;
+    }
     frame.threads = options.threads;
     frame.progress = options.progress;
     frame.projection = projection_matrix(scene.camera, double(frame.width) / frame.height);
@@ -201,6 +241,7 @@ RenderResult render_scene(const SceneDescription& scene, const RenderOptions& op
             b.state = base_state(scene, o, modelview, frame.width, frame.height, options.dither);
             b.state.raster.shade_model = to_pipeline(shade);
             b.state.lighting.enabled = o.lighting;
+            b.state.fragment.index.mode = index_mode;
             if (o.lighting)
                 b.state.lighting.prepared =
                     prepare_lighting(lighting_params(scene, eye_lights, o, item));
@@ -220,8 +261,8 @@ RenderResult render_scene(const SceneDescription& scene, const RenderOptions& op
     result.fragments = drawn.fragments;
     result.passes = frame.samples;
     result.linear = linear_top_first(drawn.framebuffer);
-    EncodedOutput encoded =
-        encode_output(frame.width, frame.height, result.linear, out, png_bit_depth(frame.format));
+    EncodedOutput encoded = encode_output(frame.width, frame.height, result.linear, out,
+                                          index_mode ? 8 : png_bit_depth(frame.format));
     result.image = std::move(encoded.image);
     result.png = std::move(encoded.png);
     result.seconds =

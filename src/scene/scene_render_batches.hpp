@@ -5,10 +5,12 @@
 
 #include "candela/framebuffer.hpp"
 #include "candela/mesh.hpp"
+#include "candela/palette.hpp"
 #include "candela/render_state.hpp"
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace candela::scene_render_detail {
@@ -25,6 +27,11 @@ struct FrameSetup {
     Rgba background{0, 0, 0, 1};
     PixelFormat format = PixelFormat::Rgba8;
     int samples = 1; ///< > 1: jittered passes averaged in the accumulation buffer
+    /// Colour-index mode: index_bits 8 or 12 (format and background unused), the palette the
+    /// image is read through and the clear index. 0: RGBA.
+    int index_bits = 0;
+    std::optional<Palette> palette;
+    float clear_index = 0;
     int threads = 0;
     /// Called after every batch of every pass with (steps done, steps in all).
     std::function<void(std::size_t, std::size_t)> progress;

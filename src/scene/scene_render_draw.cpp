@@ -72,8 +72,10 @@ Frame draw_frame(const FrameSetup& frame, const std::vector<DrawBatch>& batches)
     config.depth_bits = 24;
     config.stencil_bits = 8;
     config.accum_bits = frame.samples > 1 ? 16 : 0;
+    config.index_bits = frame.index_bits;
     Frame out{Framebuffer(config), 0};
     Framebuffer& fb = out.framebuffer;
+    if (frame.palette) fb.set_palette(*frame.palette);
     Renderer renderer(RendererOptions{frame.threads});
 
     std::vector<VertexStream> streams;
@@ -90,6 +92,7 @@ Frame draw_frame(const FrameSetup& frame, const std::vector<DrawBatch>& batches)
         ClearRequest clear;
         clear.color = clear.depth = clear.stencil = true;
         clear.color_value = frame.background;
+        clear.index_value = frame.clear_index;
         fb.clear(clear);
         // Moving the image by (dx, dy) pixels is a translation of 2 dx / width in NDC.
         const Mat4 projection =

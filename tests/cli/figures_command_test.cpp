@@ -1,5 +1,5 @@
-// `candela figures`: every figure of the chapter is produced (colour-index fog reported as not
-// produced, loudly), the bit-depth ramp really holds 2^bits levels per row, the composition.
+// `candela figures`: every figure of the chapter is produced, the bit-depth ramp really holds
+// 2^bits levels per row, the colour-index fog figure shows its palette, the composition.
 
 #include "run_candela.hpp"
 
@@ -22,7 +22,7 @@ fs::path fresh_dir(const std::string& name) {
     return d;
 }
 
-TEST(CliFigures, EveryFigureIsWrittenAndColourIndexIsReported) {
+TEST(CliFigures, EveryFigureIsWritten) {
     const auto dir = fresh_dir("candela-cli-figures");
     const RunResult r = run_candela({"figures", "-o", dir.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -47,11 +47,35 @@ TEST(CliFigures, EveryFigureIsWrittenAndColourIndexIsReported) {
             EXPECT_NE(r.err.find("NOT PRODUCED: " + f.name), std::string::npos) << r.err;
         }
     }
-    EXPECT_EQ(drawn, 10);
-    EXPECT_NE(r.err.find("10 figures written to " + dir.string() + "; 1 NOT produced"),
-              std::string::npos)
-        << r.err;
-    EXPECT_NE(r.err.find("colour-index"), std::string::npos) << r.err;
+    EXPECT_EQ(drawn, 11);
+    EXPECT_NE(r.out.find("11 figures written to " + dir.string()), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("NOT PRODUCED"), std::string::npos) << r.err;
+}
+
+TEST(CliFigures, ColourIndexFogShowsTheHazeAndThePaletteStrip) {
+    const auto dir = fresh_dir("candela-cli-figures-index");
+    ASSERT_EQ(
+        run_candela({"figures", "-o", dir.string(), "--only", "color-index-fog", "-q"}).exit_code,
+        0);
+    const Image im = read_png(dir / "color-index-fog.png");
+    ASSERT_EQ(im.width, 480 + 24);
+    ASSERT_EQ(im.height, 240 + 24 + 36);
+    // The render's top-left corner: the clear index 64, the haze (0.6, 0.62, 0.68) in sRGB.
+    EXPECT_EQ(im.at(12, 12, 0), 203);
+    EXPECT_EQ(im.at(12, 12, 1), 206);
+    EXPECT_EQ(im.at(12, 12, 2), 215);
+    // The strip (y 264 .. 287, entries 16 .. 95 at 6 pixels each): entry 16 is the lit ramp's
+    // dark end (0.03, 0.008, 0.004), entry 47 its bright end (1, 0.6, 0.42), entry 95 the haze.
+    const int y = 12 + 240 + 12 + 12;
+    const auto at = [&](int entry, int c) { return im.at(12 + (entry - 16) * 6 + 3, y, c); };
+    EXPECT_EQ(at(16, 0), 48);
+    EXPECT_EQ(at(16, 1), 22);
+    EXPECT_EQ(at(16, 2), 13);
+    EXPECT_EQ(at(47, 0), 255);
+    EXPECT_EQ(at(47, 1), 203);
+    EXPECT_EQ(at(47, 2), 173);
+    EXPECT_EQ(at(95, 0), 203);
+    EXPECT_EQ(at(95, 2), 215);
 }
 
 TEST(CliFigures, BitDepthRampRowsHoldTwoToTheBitsLevels) {

@@ -79,16 +79,38 @@ TEST(CliRender, ShadeFlatDiffersFromSmooth) {
 }
 
 TEST(CliRender, UnsupportedFeatureIsBadInputAndWritesNothing) {
-    const auto path = fresh("index.png");
-    const RunResult r = run_candela(
-        {"render", example("color-index-fog.json"), "-o", path.string(), "--size", "96x72"});
+    const auto scene = out_dir() / "index4.json";
+    std::ofstream(scene) << "{\"output\": {\"format\": \"index4\"}}\n";
+    const auto path = fresh("index4.png");
+    const RunResult r =
+        run_candela({"render", scene.string(), "-o", path.string(), "--size", "96x72"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("color-index-fog.json: colour-index mode (output.format): not supported "
-                         "by the renderer yet (docs/status.md)"),
+    EXPECT_NE(r.err.find("index4.json: colour-index buffers of 4 bits (the framebuffer has 8 or "
+                         "12) (output.format): not supported by the renderer yet (docs/status.md)"),
               std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(CliRender, ColourIndexExampleShowsItsPaletteAndFog) {
+    const auto path = fresh("index.png");
+    const RunResult r = run_candela(
+        {"render", example("color-index-fog.json"), "-o", path.string(), "--size", "160x120"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("index8"), std::string::npos) << r.out;
+    const Image im = read_png(path);
+    // The corner is the clear index 64: the haze (0.62, 0.64, 0.7) sRGB-encoded.
+    EXPECT_EQ(im.at(0, 0, 0), 206);
+    EXPECT_EQ(im.at(0, 0, 1), 209);
+    EXPECT_EQ(im.at(0, 0, 2), 218);
+    // The near torus (left) is red-dominant from its ramp, the far sphere (right) blue-dominant.
+    const int ty = 120 / 2, tx = 160 / 4 - 16; // on the torus's outer ring
+    EXPECT_GT(im.at(tx, ty, 0), im.at(tx, ty, 2)) << tx << "," << ty;
+    int sx = 0;
+    for (int x = 80; x < 160 && sx == 0; ++x)
+        if (im.at(x, 120 / 2 - 6, 2) > im.at(x, 120 / 2 - 6, 0) + 20) sx = x;
+    EXPECT_GT(sx, 0) << "no blue-ramp pixel right of centre";
 }
 
 TEST(CliRender, MalformedSceneNamesFileAndLine) {

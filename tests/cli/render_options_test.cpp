@@ -31,10 +31,6 @@ fs::path fresh(const std::string& name) {
     return p;
 }
 
-std::string example(const std::string& name) {
-    return std::string(CANDELA_SOURCE_DIR) + "/examples/scenes/" + name;
-}
-
 /// A scene file with one unlit quad filling an orthographic view, colour (0.5, 0.5, 0.3).
 fs::path patch_scene() {
     const auto p = out_dir() / "patch.json";
@@ -106,20 +102,15 @@ TEST(CliRenderOptions, SamplesAreCountedInTheSummary) {
     EXPECT_NE(r.out.find("4 passes"), std::string::npos) << r.out;
 }
 
-TEST(CliRenderOptions, EveryExampleSceneRendersButColourIndex) {
+TEST(CliRenderOptions, EveryExampleSceneRenders) {
     for (const auto& entry :
          fs::directory_iterator(std::string(CANDELA_SOURCE_DIR) + "/examples/scenes")) {
         if (entry.path().extension() != ".json") continue;
         const auto path = fresh(entry.path().stem().string() + ".png");
         const RunResult r = run_candela(
             {"render", entry.path().string(), "-o", path.string(), "--size", "80x60", "-q"});
-        if (entry.path().filename() == "color-index-fog.json") {
-            expect_bad_input(r, "colour-index mode");
-            EXPECT_FALSE(fs::exists(path));
-        } else {
-            EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
-            EXPECT_TRUE(fs::exists(path)) << entry.path();
-        }
+        EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
+        EXPECT_TRUE(fs::exists(path)) << entry.path();
     }
 }
 
@@ -171,8 +162,10 @@ TEST(CliRenderOptions, AFailedRenderLeavesAnExistingOutputAlone) {
     ASSERT_EQ(run_candela({"render", patch_scene().string(), "-o", path.string(), "-q"}).exit_code,
               0);
     const std::string before = slurp(path);
-    expect_bad_input(run_candela({"render", example("color-index-fog.json"), "-o", path.string()}),
-                     "colour-index");
+    const auto index4 = out_dir() / "keep-index4.json";
+    std::ofstream(index4) << "{\"output\": {\"format\": \"index4\"}}\n";
+    expect_bad_input(run_candela({"render", index4.string(), "-o", path.string()}),
+                     "colour-index buffers of 4 bits");
     EXPECT_EQ(slurp(path), before);
     // An unwritable target: the error names it and no temporary file is left.
     const auto nowhere = out_dir() / "no-such-dir" / "out.png";

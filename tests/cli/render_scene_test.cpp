@@ -1,5 +1,5 @@
-// render_scene: the built-in gallery through the pipeline, shade-model overrides, and the
-// refusal of colour-index mode (the pipeline has no colour-index framebuffer yet).
+// render_scene: the built-in gallery through the pipeline and shade-model overrides (colour-index
+// mode: render_index_test.cpp).
 
 #include "candela/framebuffer.hpp"
 #include "candela/output_encoding.hpp"
@@ -122,29 +122,6 @@ TEST(RenderScene, ThreadCountDoesNotChangeTheImage) {
     two.threads = 2;
     EXPECT_EQ(render_scene(default_scene(), one).image.samples,
               render_scene(default_scene(), two).image.samples);
-}
-
-void expect_unsupported(const SceneDescription& s, const std::string& field,
-                        const std::string& feature) {
-    try {
-        render_scene(s, small());
-        ADD_FAILURE() << "no UnsupportedFeature for " << field;
-    } catch (const UnsupportedFeature& e) {
-        EXPECT_EQ(e.field, field);
-        const std::string named = field == feature ? feature : feature + " (" + field + ")";
-        EXPECT_EQ(std::string(e.what()),
-                  named + ": not supported by the renderer yet (docs/status.md)");
-    }
-}
-
-TEST(RenderScene, ColourIndexModeIsRefusedByName) {
-    SceneDescription index = default_scene();
-    index.output.format.index_bits = 8;
-    expect_unsupported(index, "output.format", "colour-index mode");
-
-    SceneDescription palette = default_scene();
-    palette.color_index = ColorIndexDesc{};
-    expect_unsupported(palette, "color_index", "colour-index mode");
 }
 
 TEST(RenderScene, DisabledFogAndBlendSectionsAreFine) {
