@@ -75,7 +75,7 @@ void register_figures(CLI::App& app) {
     std::string footer = "Figures:\n";
     for (const ChapterFigure& f : chapter_figures())
         footer += "  " + f.name + std::string(18 - std::min<std::size_t>(17, f.name.size()), ' ') +
-                  f.file + (f.draw ? "" : " (not produced yet: colour-index mode)") + "\n";
+                  f.file + (f.draw ? "" : " (not produced yet)") + "\n";
     footer += "Figures that need what the renderer does not have yet are reported on stderr as NOT "
               "PRODUCED; the others are still written.\n";
     cmd->footer(footer);
