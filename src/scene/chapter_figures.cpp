@@ -379,6 +379,7 @@ Image figure_color_index_fog() {
     s.output.width = 480;
     s.output.height = 240;
     s.output.format.index_bits = 8;
+    s.output.encoding = OutputEncoding::Srgb; // the palette's ramps are linear light
     ColorIndexDesc palette;
     palette.entries = {kBlack};
     palette.ramps = {

@@ -29,6 +29,7 @@ SceneDescription index_plane_scene(int bits = 8) {
     s.camera.position = {0, 0, 5};
     s.output.width = s.output.height = kSize;
     s.output.format.index_bits = bits;
+    s.output.encoding = OutputEncoding::Srgb; // the palette taken as linear light
     Light l = Light::default_for(0);
     l.enabled = true;
     l.position = {0.8f, 0, 0.6f, 0};
