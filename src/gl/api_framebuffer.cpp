@@ -2,6 +2,7 @@
 // glPixelStore (3.6.1), glFinish and glFlush.
 #include "gl/context.hpp"
 #include "gl/index_readback.hpp"
+#include "gl/pixel_pack.hpp"
 #include "gl/pixel_store.hpp"
 #include "gl/pixel_transfer.hpp"
 
@@ -19,140 +20,6 @@ Context* state_context() {
     Context* ctx = current_context();
     if (!ctx || ctx->reject_inside_begin_end()) return nullptr;
     return ctx;
-}
-
-// --- glReadPixels ---------------------------------------------------------------------------
-
-struct Layout {
-    int components = 0;          // per pixel
-    int order[4] = {0, 1, 2, 3}; // which RGBA channel goes to component i; 4 = luminance
-    bool depth = false;
-    bool index = false;   // COLOR_INDEX: the index buffer, index_readback.hpp
-    bool stencil = false; // STENCIL_INDEX (pixel transfer: shift, offset, MAP_STENCIL)
-};
-
-std::optional<Layout> layout_for(GLenum format) {
-    switch (format) {
-    case GL_RGBA:
-        return Layout{4, {0, 1, 2, 3}, false};
-    case GL_RGB:
-        return Layout{3, {0, 1, 2, 0}, false};
-    case GL_BGRA:
-        return Layout{4, {2, 1, 0, 3}, false};
-    case GL_BGR:
-        return Layout{3, {2, 1, 0, 0}, false};
-    case GL_RED:
-        return Layout{1, {0, 0, 0, 0}, false};
-    case GL_GREEN:
-        return Layout{1, {1, 0, 0, 0}, false};
-    case GL_BLUE:
-        return Layout{1, {2, 0, 0, 0}, false};
-    case GL_ALPHA:
-        return Layout{1, {3, 0, 0, 0}, false};
-    case GL_LUMINANCE:
-        return Layout{1, {4, 0, 0, 0}, false};
-    case GL_LUMINANCE_ALPHA:
-        return Layout{2, {4, 3, 0, 0}, false};
-    case GL_DEPTH_COMPONENT:
-        return Layout{1, {0, 0, 0, 0}, true};
-    case GL_COLOR_INDEX: // the index buffer, index_readback.hpp
-        return Layout{1, {0, 0, 0, 0}, false, true};
-    case GL_STENCIL_INDEX:
-        return Layout{1, {0, 0, 0, 0}, false, false, true};
-    default:
-        return std::nullopt;
-    }
-}
-
-std::size_t type_size(GLenum type) {
-    switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-        return 1;
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-        return 2;
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-    case GL_FLOAT:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-/// Table 4.7 (GL <= 4.1): float in [0,1] (or [-1,1] for signed types) to the component type.
-void store_component(unsigned char* dst, GLenum type, float f, bool swap) {
-    const float c = clamp01(f); // framebuffer values are already in [0,1]
-    auto put = [&](const void* src, std::size_t n) {
-        if (!swap) return void(std::memcpy(dst, src, n));
-        const auto* s = static_cast<const unsigned char*>(src);
-        for (std::size_t i = 0; i < n; ++i) dst[i] = s[n - 1 - i];
-    };
-    switch (type) {
-    case GL_UNSIGNED_BYTE:
-        *dst = static_cast<GLubyte>(std::lround(c * 255.0f));
-        break;
-    case GL_BYTE:
-        *dst = static_cast<unsigned char>(static_cast<GLbyte>(std::lround((255.0f * c - 1) / 2)));
-        break;
-    case GL_UNSIGNED_SHORT: {
-        const auto v = static_cast<GLushort>(std::lround(c * 65535.0f));
-        put(&v, 2);
-        break;
-    }
-    case GL_SHORT: {
-        const auto v = static_cast<GLshort>(std::lround((65535.0f * c - 1) / 2));
-        put(&v, 2);
-        break;
-    }
-    case GL_UNSIGNED_INT: {
-        const auto v = static_cast<GLuint>(std::llround(static_cast<double>(c) * 4294967295.0));
-        put(&v, 4);
-        break;
-    }
-    case GL_INT: {
-        const auto v = static_cast<GLint>(std::llround((4294967295.0 * c - 1) / 2));
-        put(&v, 4);
-        break;
-    }
-    case GL_FLOAT:
-        put(&f, 4);
-        break;
-    default:
-        break;
-    }
-}
-
-/// A stencil index in an integer or float component (its low bits for the narrower types).
-void store_index(unsigned char* dst, GLenum type, std::uint32_t v, bool swap) {
-    auto put = [&](const void* src, std::size_t n) {
-        const auto* s = static_cast<const unsigned char*>(src);
-        for (std::size_t i = 0; i < n; ++i) dst[i] = swap ? s[n - 1 - i] : s[i];
-    };
-    switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-        *dst = static_cast<unsigned char>(v);
-        break;
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT: {
-        const auto u = static_cast<GLushort>(v);
-        put(&u, 2);
-        break;
-    }
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-        put(&v, 4);
-        break;
-    case GL_FLOAT: {
-        const auto f = static_cast<GLfloat>(static_cast<GLint>(v));
-        put(&f, 4);
-        break;
-    }
-    default:
-        break;
-    }
 }
 
 } // namespace
@@ -307,8 +174,8 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
                              void* pixels) {
     Context* ctx = state_context();
     if (!ctx) return;
-    const auto layout = layout_for(format);
-    const std::size_t size = type_size(type);
+    const auto layout = pack_layout(format);
+    const std::size_t size = pack_type_size(type);
     // COLOR_INDEX is a known format, but there are no indices to read in RGBA mode.
     if ((!layout && format != GL_COLOR_INDEX) || size == 0)
         return ctx->record_error(GL_INVALID_ENUM);
