@@ -74,6 +74,11 @@ struct PixelRectangle {
     Rgba color{1, 1, 1, 1}, secondary{0, 0, 0, 1};
     float fog_coord = 0; // the raster distance: the fog coordinate c of every fragment
     std::array<Vec4, kMaxTextureUnits> tex_coord = RasterPosInput{}.tex_coord;
+    // Colour-index mode (a target in index mode): the fragments carry indices, already masked to
+    // the buffer's bits (with their fraction), instead of colours.
+    /// Per group, width*height rows bottom-up; null: every fragment takes `index`.
+    const float* indices = nullptr;
+    float index = 0; // the raster index
 };
 
 /// Stencil indices written by glDrawPixels / glCopyPixels(STENCIL): only the pixel ownership

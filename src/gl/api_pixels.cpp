@@ -4,6 +4,7 @@
 // display list at compile time (spec 5.4) with the unpack modes of that moment.
 #include "gl/api_pixels.hpp"
 #include "gl/context.hpp"
+#include "gl/index_pixels.hpp"
 #include "gl/pixel_images.hpp"
 #include "gl/pixel_transfer.hpp"
 #include "gl/pixel_unpack.hpp"
@@ -41,6 +42,7 @@ PixelRectangle raster_rectangle(const Context& ctx) {
     r.color = rp.color, r.secondary = rp.secondary;
     r.fog_coord = rp.distance;
     r.tex_coord = rp.tex_coord;
+    r.index = rp.index; // colour-index mode
     return r;
 }
 
@@ -100,6 +102,11 @@ void draw_pixels(Context& ctx, const PixelStoreModes& modes, GLsizei w, GLsizei 
     if ((format == GL_STENCIL_INDEX && ctx.stencil_bits == 0) ||
         (format == GL_DEPTH_COMPONENT && !ctx.has_depth_buffer()))
         return ctx.record_error(GL_INVALID_OPERATION);
+    // Colour-index mode has no RGBA pixels to draw (spec 3.6.4).
+    const bool index_mode = ctx.index_mode();
+    if (index_mode && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX &&
+        format != GL_DEPTH_COMPONENT)
+        return ctx.record_error(GL_INVALID_OPERATION);
     if (!ctx.pixels.raster.valid || raster_feedback_token(ctx, GL_DRAW_PIXEL_TOKEN)) return;
     if (!pixels || w == 0 || h == 0 || !ctx.framebuffer()) return;
     const PixelTransfer& t = ctx.pixels.transfer;
@@ -114,12 +121,20 @@ void draw_pixels(Context& ctx, const PixelStoreModes& modes, GLsizei w, GLsizei 
         StencilRectangle s{w, h, r.x, r.y, r.zoom_x, r.zoom_y, values.data()};
         return draw_stencil(ctx, s);
     }
-    std::vector<float> depths;
+    std::vector<float> depths, indices;
     std::vector<Rgba> colors;
     if (format == GL_DEPTH_COMPONENT) {
         unpack_depths(modes, w, h, type, pixels, depths);
         for (float& d : depths) d = transfer_depth(t, d);
         r.depths = depths.data();
+    } else if (format == GL_COLOR_INDEX && index_mode) { // indices stay indices
+        std::vector<std::int64_t> idx;
+        unpack_indices(modes, w, h, type, pixels, idx);
+        const int bits = ctx.framebuffer()->index_bits();
+        indices.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            indices[i] = transfer_color_index(t, ctx.pixel_maps, idx[i], bits);
+        r.indices = indices.data();
     } else if (format == GL_COLOR_INDEX) {
         std::vector<std::int64_t> idx;
         unpack_indices(modes, w, h, type, pixels, idx);
@@ -178,9 +193,16 @@ void copy_pixels(Context& ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum ty
         StencilRectangle s{cw, ch, r.x, r.y, r.zoom_x, r.zoom_y, values.data()};
         return draw_stencil(ctx, s);
     }
-    std::vector<float> depths;
+    std::vector<float> depths, indices;
     std::vector<Rgba> colors;
-    if (type == GL_DEPTH) {
+    if (type == GL_COLOR && ctx.index_mode()) { // colour-index mode copies indices
+        indices.resize(n);
+        const int bits = fb->index_bits();
+        each([&](std::size_t k, int px, int py) {
+            indices[k] = transfer_color_index(t, ctx.pixel_maps, fb->index(px, py), bits);
+        });
+        r.indices = indices.data();
+    } else if (type == GL_DEPTH) {
         depths.resize(n);
         each([&](std::size_t k, int px, int py) {
             const double d = depth_from_fixed(fb->depth(px, py), fb->depth_max());

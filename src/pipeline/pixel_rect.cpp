@@ -76,6 +76,7 @@ void draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& options,
     RasterLayout raster;
     int next = 0;
     raster.primary = next, next += 4;
+    if (key.index_mode) raster.index = next++; // the index chain reads it (fragment_index.cpp)
     if (key.color_sum) raster.secondary = next, next += 4;
     raster.fog = next++;
     for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
@@ -128,6 +129,7 @@ void draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& options,
                 for (int l = 0; l < 4; ++l) {
                     const int px = qx + (l & 1), py = qy + (l >> 1);
                     Rgba c = rect.color;
+                    float index = rect.index;
                     double z = rect.z;
                     if (px >= x0 && px < x1 && py >= y0 && py < y1) {
                         const int i = cols.source[static_cast<std::size_t>(px - x0)];
@@ -137,12 +139,14 @@ void draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& options,
                                 static_cast<std::size_t>(j) * w + static_cast<std::size_t>(i);
                             if (!rect.coverage || rect.coverage[g]) q.mask |= 1u << l;
                             if (rect.colors) c = rect.colors[g];
+                            if (rect.indices) index = rect.indices[g];
                             if (rect.depths) z = rect.depths[g];
                         }
                     }
                     q.z[l] = z;
                     q.attr[raster.primary][l] = c.r, q.attr[raster.primary + 1][l] = c.g;
                     q.attr[raster.primary + 2][l] = c.b, q.attr[raster.primary + 3][l] = c.a;
+                    if (raster.index >= 0) q.attr[raster.index][l] = index;
                 }
                 if (q.mask) process_chain(q, ctx);
             }

@@ -5,6 +5,7 @@ candela_add_test(test_gl LABEL gl
           pixels_test.cpp # pixel rectangles
           raster_ops_test.cpp client_attrib_copy_test.cpp
           get_tex_image_test.cpp # glGetTexImage
+          index_pixels_test.cpp # colour-index DrawPixels / CopyPixels
   LIBS candela_gl)
 target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}")
 add_subdirectory(mesa)
