@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "gl_check.h"
 #include "png_out.h"
@@ -325,6 +326,63 @@ static void errors(void) {
     print_error("glEnd without glBegin");
 }
 
+/* glGetTexImage: texels back with pack modes, a luminance texture through Table 6.1, a cube face
+   and the errors (the text is compared with Mesa line by line). */
+static void print_bytes(const char* name, const unsigned char* v, int count) {
+    printf("%s:", name);
+    for (int i = 0; i < count; ++i) printf(" %d", v[i]);
+    printf("\n");
+}
+
+static void texture_readback(void) {
+    GLuint tex[3];
+    glGenTextures(3, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const unsigned char rgb[3 * 2 * 3] = {1,  2,  3,  11, 12, 13, 21, 22, 23,
+                                          31, 32, 33, 41, 42, 43, 51, 52, 53};
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 3, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    unsigned char out[64];
+    memset(out, 0xEE, sizeof out);
+    glPixelStorei(GL_PACK_ALIGNMENT, 8);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 5);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_BGRA, GL_UNSIGNED_BYTE, out);
+    print_bytes("glGetTexImage RGB8 as BGRA, row length 5, alignment 8, skip 1", out, 64);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+
+    const unsigned char lum[2] = {51, 153};
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, 2, 1, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum);
+    memset(out, 0xEE, sizeof out);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    print_bytes("glGetTexImage LUMINANCE8 as RGBA", out, 8);
+    memset(out, 0xEE, sizeof out);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, out);
+    print_bytes("glGetTexImage LUMINANCE8 as LUMINANCE_ALPHA", out, 4);
+
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tex[2]);
+    for (int f = 0; f < 6; ++f) {
+        const unsigned char texel[4] = {(unsigned char)(10 + f), 200, 3, (unsigned char)(250 - f)};
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, 1, 1, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, texel);
+    }
+    memset(out, 0xEE, sizeof out);
+    glGetTexImage(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    print_bytes("glGetTexImage cube NEGATIVE_Y", out, 4);
+    glGetTexImage(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    print_error("glGetTexImage(GL_TEXTURE_CUBE_MAP)");
+    glGetTexImage(GL_TEXTURE_2D, -1, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    print_error("glGetTexImage(level -1)");
+
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    glDeleteTextures(3, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 static void trivial_draw(void) {
     /* Clear values that are exact in 8 bits (51/255, 102/255, 204/255). */
     glClearColor(0.2f, 0.4f, 0.8f, 1.0f);
@@ -359,6 +417,7 @@ int main(int argc, char** argv) {
     transformed_at_specification();
     color_and_conversions();
     errors();
+    texture_readback();
     trivial_draw();
 
     const int pending = gl_check_errors("gl_state_queries");
