@@ -1,5 +1,8 @@
 #include "layout.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace candela::pipeline {
 
 namespace {
@@ -10,6 +13,9 @@ struct RasterBuilder {
     int add(int n, int front, int back, bool flat) {
         // Interpolated attributes are appended first; flat ones are moved behind them later.
         const int first = r.interp + r.flat;
+        if (first + n > kMaxRasterAttrs)
+            throw std::logic_error("make_layouts: more than " + std::to_string(kMaxRasterAttrs) +
+                                   " raster attributes");
         for (int i = 0; i < n; ++i) {
             r.src[0][static_cast<std::size_t>(first + i)] = static_cast<std::uint8_t>(front + i);
             r.src[1][static_cast<std::size_t>(first + i)] = static_cast<std::uint8_t>(back + i);

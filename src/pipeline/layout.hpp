@@ -22,7 +22,9 @@ constexpr std::array<int, N> unused_slots() {
     a.fill(-1);
     return a;
 }
-inline constexpr int kMaxRasterAttrs = 40;
+// The most a draw needs: smooth two-sided colour sum 4 + 4, index 1, fog 1, 8 units x 4 = 42;
+// Phong 4 + 3 + 4 + 1 + 1 + 32 = 45 (RasterBuilder checks it).
+inline constexpr int kMaxRasterAttrs = 48;
 
 struct VertexLayout {
     int count = 4;               // slots including the position

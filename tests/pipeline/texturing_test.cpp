@@ -78,6 +78,30 @@ TEST(Texturing, TwoUnitsChainThroughPrevious) {
     EXPECT_EQ(fb.pixel(4, 4), to_rgba8({0.6f, 0.55f, 1.0f, 0.45f}));
 }
 
+TEST(Texturing, EightUnitsWithColourSumAndPhongFitTheRasterAttributes) {
+    // The most raster attributes a draw can carry: 8 units of coordinates with the secondary
+    // colour (42) or with per-fragment lighting (45). Each unit MODULATEs by a white texel, so the
+    // colour comes through unchanged (and unit 7's coordinates reach the fragments).
+    for (ShadeModel shade : {ShadeModel::Smooth, ShadeModel::Phong}) {
+        RenderState s = window_state(8, 8);
+        s.raster.shade_model = shade;
+        s.color_sum.enabled = true;
+        s.lighting.enabled = shade == ShadeModel::Phong;
+        for (int u = 0; u < kMaxTextureUnits; ++u)
+            bind_texture(s, u, texture_2d(1, 1, {Rgba{1, 1, 1, 1}}), TexEnvMode::Modulate);
+        TexMesh m = tex_quad(0, 0, 8, 8, {0.8f, 0.6f, 0.4f, 0.9f});
+        VertexStream vs = m.stream();
+        for (int u = 1; u < kMaxTextureUnits; ++u)
+            vs.tex_coord[static_cast<std::size_t>(u)] = vs.tex_coord[0];
+        Framebuffer fb(8, 8);
+        EXPECT_NO_THROW(Renderer(RendererOptions{1}).draw(s, PrimitiveType::Quads, vs, fb));
+        if (shade == ShadeModel::Smooth)
+            EXPECT_EQ(fb.pixel(4, 4), to_rgba8({0.8f, 0.6f, 0.4f, 0.9f}));
+        else
+            EXPECT_NE(fb.pixel(4, 4), (Rgba8{0, 0, 0, 0})); // lit: drawn
+    }
+}
+
 // A mipmapped texture whose level k is a solid colour with red = 40 k.
 std::shared_ptr<Texture> level_coded(int size, MinFilter min) {
     auto t = std::make_shared<Texture>(TextureTarget::Texture2D);
