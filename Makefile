@@ -17,7 +17,7 @@ configure: deps
 build: configure
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
-# The main job: until the scene renderer lands, the gamma figure (chapter figures 3.1 and 3.2).
+# The main job: the built-in scene (Table 3.1 as a lit gallery), then the gamma figures 3.1 and 3.2.
 run: build
 	@mkdir -p out
 	$(BUILD)/apps/candela/candela render -o out/candela.png
