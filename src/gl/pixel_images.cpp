@@ -1,6 +1,7 @@
 #include "gl/pixel_images.hpp"
 
 #include "gl/conversions.hpp"
+#include "gl/pixel_types.hpp"
 #include "gl/pixel_unpack.hpp"
 
 #include <GL/glext.h>
@@ -16,56 +17,8 @@ bool index_format(GLenum f) {
 }
 
 int components(GLenum format) {
-    switch (format) {
-    case GL_COLOR_INDEX:
-    case GL_STENCIL_INDEX:
-    case GL_DEPTH_COMPONENT:
-    case GL_RED:
-    case GL_GREEN:
-    case GL_BLUE:
-    case GL_ALPHA:
-    case GL_LUMINANCE:
-        return 1;
-    case GL_LUMINANCE_ALPHA:
-        return 2;
-    case GL_RGB:
-    case GL_BGR:
-        return 3;
-    case GL_RGBA:
-    case GL_BGRA:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-/// Bytes of one element; packed types are one element per group.
-std::size_t element_bytes(GLenum type) {
-    switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-        return 1;
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-    case GL_UNSIGNED_SHORT_5_6_5:
-    case GL_UNSIGNED_SHORT_4_4_4_4:
-    case GL_UNSIGNED_SHORT_5_5_5_1:
-        return 2;
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-    case GL_FLOAT:
-    case GL_UNSIGNED_INT_8_8_8_8:
-    case GL_UNSIGNED_INT_8_8_8_8_REV:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-bool packed(GLenum type) {
-    return type == GL_UNSIGNED_SHORT_5_6_5 || type == GL_UNSIGNED_SHORT_4_4_4_4 ||
-           type == GL_UNSIGNED_SHORT_5_5_5_1 || type == GL_UNSIGNED_INT_8_8_8_8 ||
-           type == GL_UNSIGNED_INT_8_8_8_8_REV;
+    if (index_format(format) || format == GL_DEPTH_COMPONENT) return 1;
+    return color_format_components(format);
 }
 
 /// Bitmap rows: l bits padded to whole bytes and to the alignment (spec eq. 3.1 with the
@@ -112,7 +65,7 @@ void unpack_bits(const PixelStoreModes& m, int width, int height, const void* pi
 template <class F>
 void for_each_group(const PixelStoreModes& m, int width, int height, GLenum type,
                     const void* pixels, F&& f) {
-    const std::size_t e = element_bytes(type);
+    const std::size_t e = pixel_type_bytes(type);
     const std::size_t stride = m.row_stride(width, e, e);
     const auto* base = static_cast<const std::uint8_t*>(pixels) + m.start_offset(width, e, e);
     const auto w = static_cast<std::size_t>(width);
@@ -125,9 +78,9 @@ void for_each_group(const PixelStoreModes& m, int width, int height, GLenum type
 GLenum check_draw_pixels_format(GLenum format, GLenum type) {
     if (components(format) == 0) return GL_INVALID_ENUM;
     if (type == GL_BITMAP) return index_format(format) ? GL_NO_ERROR : GL_INVALID_ENUM;
-    if (element_bytes(type) == 0) return GL_INVALID_ENUM;
+    if (pixel_type_bytes(type) == 0) return GL_INVALID_ENUM;
     if (index_format(format) || format == GL_DEPTH_COMPONENT)
-        return packed(type) ? GL_INVALID_OPERATION : GL_NO_ERROR;
+        return is_packed_pixel_type(type) ? GL_INVALID_OPERATION : GL_NO_ERROR;
     return check_unpack_format(format, type);
 }
 
@@ -140,10 +93,10 @@ std::size_t client_image_bytes(const PixelStoreModes& m, int width, int height, 
         const std::size_t last_bits = static_cast<std::size_t>(m.skip_pixels + width);
         return (static_cast<std::size_t>(m.skip_rows) + h - 1) * stride + (last_bits + 7) / 8;
     }
-    const std::size_t e = element_bytes(type);
+    const std::size_t e = pixel_type_bytes(type);
     const int n = components(format);
     if (e == 0 || n == 0) return 0;
-    const std::size_t group = packed(type) ? e : e * static_cast<std::size_t>(n);
+    const std::size_t group = is_packed_pixel_type(type) ? e : e * static_cast<std::size_t>(n);
     const std::size_t stride = m.row_stride(width, group, e);
     return (static_cast<std::size_t>(m.skip_rows) + h - 1) * stride +
            static_cast<std::size_t>(m.skip_pixels + width) * group;

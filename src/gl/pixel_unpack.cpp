@@ -1,6 +1,7 @@
 #include "gl/pixel_unpack.hpp"
 
 #include "gl/conversions.hpp"
+#include "gl/pixel_types.hpp"
 
 #include <GL/glext.h>
 
@@ -9,55 +10,6 @@
 
 namespace candela::gl {
 namespace {
-
-int components(GLenum format) {
-    switch (format) {
-    case GL_RED:
-    case GL_GREEN:
-    case GL_BLUE:
-    case GL_ALPHA:
-    case GL_LUMINANCE:
-        return 1;
-    case GL_LUMINANCE_ALPHA:
-        return 2;
-    case GL_RGB:
-    case GL_BGR:
-        return 3;
-    case GL_RGBA:
-    case GL_BGRA:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-std::size_t type_bytes(GLenum type) {
-    switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-        return 1;
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-    case GL_UNSIGNED_SHORT_5_6_5:
-    case GL_UNSIGNED_SHORT_4_4_4_4:
-    case GL_UNSIGNED_SHORT_5_5_5_1:
-        return 2;
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-    case GL_FLOAT:
-    case GL_UNSIGNED_INT_8_8_8_8:
-    case GL_UNSIGNED_INT_8_8_8_8_REV:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-bool packed(GLenum type) {
-    return type == GL_UNSIGNED_SHORT_5_6_5 || type == GL_UNSIGNED_SHORT_4_4_4_4 ||
-           type == GL_UNSIGNED_SHORT_5_5_5_1 || type == GL_UNSIGNED_INT_8_8_8_8 ||
-           type == GL_UNSIGNED_INT_8_8_8_8_REV;
-}
 
 template <class T>
 T read(const std::uint8_t* p, bool swap) {
@@ -142,9 +94,10 @@ Rgba to_rgba(GLenum format, const float e[4]) {
 } // namespace
 
 GLenum check_unpack_format(GLenum format, GLenum type) {
-    if (components(format) == 0 || type_bytes(type) == 0) return GL_INVALID_ENUM;
+    if (color_format_components(format) == 0 || pixel_type_bytes(type) == 0) return GL_INVALID_ENUM;
     if (type == GL_UNSIGNED_SHORT_5_6_5 && format != GL_RGB) return GL_INVALID_OPERATION;
-    if (packed(type) && type != GL_UNSIGNED_SHORT_5_6_5 && format != GL_RGBA && format != GL_BGRA)
+    if (is_packed_pixel_type(type) && type != GL_UNSIGNED_SHORT_5_6_5 && format != GL_RGBA &&
+        format != GL_BGRA)
         return GL_INVALID_OPERATION;
     return GL_NO_ERROR;
 }
@@ -154,20 +107,22 @@ void unpack_image(const PixelStoreModes& m, int width, int height, GLenum format
     const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
     out.assign(w * h, Rgba{0, 0, 0, 0});
     if (!pixels) return;
-    const std::size_t element = type_bytes(type);
+    const std::size_t element = pixel_type_bytes(type);
     const std::size_t group =
-        packed(type) ? element : element * static_cast<std::size_t>(components(format));
+        is_packed_pixel_type(type)
+            ? element
+            : element * static_cast<std::size_t>(color_format_components(format));
     const std::size_t stride = m.row_stride(width, group, element);
     const auto* base =
         static_cast<const std::uint8_t*>(pixels) + m.start_offset(width, group, element);
     const bool swap = m.swap_bytes && element > 1;
-    const int n = components(format);
+    const int n = color_format_components(format);
     for (std::size_t j = 0; j < h; ++j) {
         const std::uint8_t* row = base + j * stride;
         for (std::size_t i = 0; i < w; ++i) {
             const std::uint8_t* p = row + i * group;
             float e[4] = {0, 0, 0, 1};
-            if (packed(type))
+            if (is_packed_pixel_type(type))
                 unpack_packed(type, p, swap, e);
             else
                 for (int k = 0; k < n; ++k)
