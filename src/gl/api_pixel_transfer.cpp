@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 using namespace candela;
@@ -122,6 +123,16 @@ Context* query_context() {
     return ctx;
 }
 
+/// glPixelMap with its values already converted: compiled into a display list with a copy of
+/// them, or set now (errors when it runs, as for every compiled command).
+void record_and_set_pixel_map(GLenum map, GLsizei size, std::vector<float> v) {
+    if (Context* ctx = recorded_context([=] {
+            if (Context* c = current_context(); c && !c->reject_inside_begin_end())
+                pixel_map(*c, map, size, v);
+        }))
+        pixel_map(*ctx, map, size, v);
+}
+
 } // namespace
 
 extern "C" {
@@ -139,29 +150,15 @@ void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) {
 void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei size, const GLfloat* values) {
     std::vector<float> v;
     if (size >= 1 && size <= kMaxPixelMapTable && values) v.assign(values, values + size);
-    if (Context* ctx = recorded_context([=] {
-            if (Context* c = current_context(); c && !c->reject_inside_begin_end())
-                pixel_map(*c, map, size, v);
-        }))
-        pixel_map(*ctx, map, size, v);
+    record_and_set_pixel_map(map, size, std::move(v));
 }
 
 void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei size, const GLuint* values) {
-    const std::vector<float> v = map_values(map, size, values);
-    if (Context* ctx = recorded_context([=] {
-            if (Context* c = current_context(); c && !c->reject_inside_begin_end())
-                pixel_map(*c, map, size, v);
-        }))
-        pixel_map(*ctx, map, size, v);
+    record_and_set_pixel_map(map, size, map_values(map, size, values));
 }
 
 void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei size, const GLushort* values) {
-    const std::vector<float> v = map_values(map, size, values);
-    if (Context* ctx = recorded_context([=] {
-            if (Context* c = current_context(); c && !c->reject_inside_begin_end())
-                pixel_map(*c, map, size, v);
-        }))
-        pixel_map(*ctx, map, size, v);
+    record_and_set_pixel_map(map, size, map_values(map, size, values));
 }
 
 void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat* values) {
