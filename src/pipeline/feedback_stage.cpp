@@ -2,6 +2,7 @@
 
 #include "assembly.hpp"
 #include "candela/pipeline.hpp"
+#include "facing.hpp"
 #include "vertex_stage.hpp"
 
 #include <algorithm>
@@ -94,19 +95,9 @@ void FeedbackStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
         if (!to_window(poly_.v[static_cast<std::size_t>(i)].data(), vp_,
                        win_[static_cast<std::size_t>(i)]))
             return;
-    // Facing and culling exactly as PrimitiveStage::triangle (eq. 2.6).
-    double area = 0;
-    for (int i = 0; i < n; ++i) {
-        const WindowVertex& p = win_[static_cast<std::size_t>(i)];
-        const WindowVertex& q = win_[static_cast<std::size_t>((i + 1) % n)];
-        area += p.x * q.y - q.x * p.y;
-    }
-    const bool front = state_.raster.front_face == FrontFace::CCW ? area > 0 : area < 0;
-    if (state_.raster.cull_enabled) {
-        const CullFaceMode m = state_.raster.cull_face;
-        if (m == CullFaceMode::FrontAndBack) return;
-        if (front == (m == CullFaceMode::Front)) return;
-    }
+    // Facing and culling (facing.hpp): the same in rasterization and feedback.
+    const bool front = is_front_facing(win_.data(), n, state_.raster.front_face);
+    if (is_culled(front, state_.raster)) return;
     const int face = two_sided_ && !front ? 1 : 0;
     auto vertex = [&](int i) {
         const WindowVertex& w = win_[static_cast<std::size_t>(i)];
