@@ -11,6 +11,7 @@
  * not compared, since the images differ by rounding. */
 #define _POSIX_C_SOURCE 199309L
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <math.h>
 #include <stdio.h>
@@ -23,6 +24,7 @@ typedef struct {
     const char* what;
     void (*setup)(int size);
     void (*frame)(int size);
+    int fixed_size; /* the buffer's size whatever --size says (0: --size) */
 } Workload;
 
 static double now_seconds(void) {
@@ -280,17 +282,278 @@ static void small_triangles_frame(int size) {
     glDrawArrays(GL_TRIANGLES, 0, 3 * SMALL_TRIANGLES);
 }
 
+/* --- clear: glClear of colour and depth, nothing drawn --------------------------------------- */
+
+static void clear_setup(int size) {
+    begin_view(size, 1);
+    glClearColor(0.2f, 0.3f, 0.4f, 1.0f);
+}
+
+static void clear_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+/* --- small_frame: the typical small program's frame, one quad -------------------------------- */
+
+static void small_frame_setup(int size) {
+    begin_view(size, 1);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+static void small_frame_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POLYGON);
+    glColor3f(1, 0, 0);
+    glVertex2f(-0.5f, -0.5f);
+    glColor3f(0, 1, 0);
+    glVertex2f(0.5f, -0.5f);
+    glColor3f(0, 0, 1);
+    glVertex2f(0.5f, 0.5f);
+    glColor3f(1, 1, 1);
+    glVertex2f(-0.5f, 0.5f);
+    glEnd();
+    glFlush();
+}
+
+/* --- tex_image, tex_image_mipmap, tex_subimage: texture uploads from client memory ----------- */
+
+enum { UPLOAD_SIZE = 2048, SUBIMAGE_SIZE = 512 };
+static unsigned char* upload_texels;
+
+static unsigned char* make_pattern(int n) {
+    unsigned char* texels = malloc((size_t)n * (size_t)n * 4);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            unsigned char* p = texels + ((size_t)y * (size_t)n + (size_t)x) * 4;
+            p[0] = (unsigned char)x;
+            p[1] = (unsigned char)y;
+            p[2] = (unsigned char)(x ^ y);
+            p[3] = (unsigned char)(x + y);
+        }
+    return texels;
+}
+
+static void tex_image_setup(int size) {
+    begin_view(size, 1);
+    upload_texels = make_pattern(UPLOAD_SIZE);
+    GLuint name;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+}
+
+static void tex_image_mipmap_setup(int size) {
+    tex_image_setup(size);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+}
+
+static void tex_image_frame(int size) {
+    (void)size;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, UPLOAD_SIZE, UPLOAD_SIZE, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 upload_texels);
+}
+
+static void tex_subimage_setup(int size) {
+    tex_image_mipmap_setup(size);
+    tex_image_frame(size);
+}
+
+static void tex_subimage_frame(int size) {
+    (void)size;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 256, 512, SUBIMAGE_SIZE, SUBIMAGE_SIZE, GL_RGBA,
+                    GL_UNSIGNED_BYTE, upload_texels);
+}
+
+/* --- read_pixels, draw_pixels: whole-buffer pixel rectangles --------------------------------- */
+
+static unsigned char* pixel_rectangle;
+
+static void pixels_setup(int size) {
+    begin_view(size, 1);
+    pixel_rectangle = make_pattern(size);
+    glClearColor(0.2f, 0.3f, 0.4f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+static void read_pixels_frame(int size) {
+    glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, pixel_rectangle);
+}
+
+static void draw_pixels_frame(int size) {
+    glRasterPos2f(-1, -1);
+    glDrawPixels(size, size, GL_RGBA, GL_UNSIGNED_BYTE, pixel_rectangle);
+}
+
+/* --- accum: eight accumulation passes (the jittered-antialiasing pattern), then RETURN ------- */
+
+static void accum_setup(int size) {
+    begin_view(size, 1);
+    glClearAccum(0, 0, 0, 0);
+}
+
+static void accum_frame(int size) {
+    glClear(GL_ACCUM_BUFFER_BIT);
+    for (int pass = 0; pass < 8; ++pass) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        const float d = 0.5f * (float)pass / (float)size;
+        glBegin(GL_TRIANGLES);
+        glColor3f(1, 0.5f, 0.2f);
+        glVertex2f(-0.8f + d, -0.8f);
+        glColor3f(0.2f, 1, 0.5f);
+        glVertex2f(0.8f + d, -0.7f);
+        glColor3f(0.5f, 0.2f, 1);
+        glVertex2f(0.0f + d, 0.8f);
+        glEnd();
+        glAccum(GL_ACCUM, 1.0f / 8.0f);
+    }
+    glAccum(GL_RETURN, 1.0f);
+}
+
+/* --- immediate_lit, list_lit: lit triangles through glBegin/glEnd and a display list --------- */
+
+enum { IMMEDIATE_TRIANGLES = 300000, LIST_TRIANGLES = 200000, MESH_COLUMNS = 500 };
+
+static void lit_view(int size) {
+    begin_view(size, 1);
+    const float dir[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, dir);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+}
+
+/* A wavy grid of `triangles` small triangles over the view, one normal per vertex. */
+static void emit_lit_triangles(int triangles) {
+    const int rows = triangles / (2 * MESH_COLUMNS);
+    const float dx = 2.0f / MESH_COLUMNS, dy = 2.0f / (float)rows;
+    glBegin(GL_TRIANGLES);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < MESH_COLUMNS; ++c) {
+            const float x0 = -1 + dx * (float)c, y0 = -1 + dy * (float)r;
+            const float corners[6][2] = {{x0, y0},      {x0 + dx, y0},      {x0, y0 + dy},
+                                         {x0 + dx, y0}, {x0 + dx, y0 + dy}, {x0, y0 + dy}};
+            for (int v = 0; v < 6; ++v) {
+                const float x = corners[v][0], y = corners[v][1];
+                glNormal3f(0.3f * sinf(7 * x), 0.3f * cosf(5 * y), 1.0f);
+                glVertex3f(x, y, 0.1f * sinf(3 * x + 2 * y));
+            }
+        }
+    glEnd();
+}
+
+static void immediate_lit_setup(int size) {
+    lit_view(size);
+}
+
+static void immediate_lit_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    emit_lit_triangles(IMMEDIATE_TRIANGLES);
+}
+
+static GLuint lit_list;
+
+static void list_lit_setup(int size) {
+    lit_view(size);
+    lit_list = glGenLists(1);
+    glNewList(lit_list, GL_COMPILE);
+    emit_lit_triangles(LIST_TRIANGLES);
+    glEndList();
+}
+
+static void list_lit_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glCallList(lit_list);
+}
+
+/* --- state_changes: many small draws, each after a state change ------------------------------ */
+
+enum { STATE_QUADS = 20000 };
+static GLuint state_textures[2];
+
+static void state_changes_setup(int size) {
+    begin_view(size, 1);
+    unsigned char* texels = make_pattern(16);
+    glGenTextures(2, state_textures);
+    for (int t = 0; t < 2; ++t) {
+        glBindTexture(GL_TEXTURE_2D, state_textures[t]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    free(texels);
+    glEnable(GL_TEXTURE_2D);
+}
+
+static void state_changes_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT);
+    const int grid = 141; /* about sqrt(20000) cells a side */
+    const float cell = 2.0f / (float)grid;
+    for (int q = 0; q < STATE_QUADS; ++q) {
+        switch (q % 3) {
+        case 0:
+            glBindTexture(GL_TEXTURE_2D, state_textures[(q / 3) & 1]);
+            break;
+        case 1:
+            if ((q / 3) & 1)
+                glEnable(GL_BLEND);
+            else
+                glDisable(GL_BLEND);
+            break;
+        default:
+            glBlendFunc((q / 3) & 1 ? GL_SRC_ALPHA : GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            break;
+        }
+        const float x = -1 + cell * (float)(q % grid), y = -1 + cell * (float)(q / grid);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0);
+        glVertex2f(x, y);
+        glTexCoord2f(1, 0);
+        glVertex2f(x + cell, y);
+        glTexCoord2f(1, 1);
+        glVertex2f(x + cell, y + cell);
+        glTexCoord2f(0, 1);
+        glVertex2f(x, y + cell);
+        glEnd();
+    }
+}
+
 static const Workload workloads[] = {
     {"lit_spheres", "36 spheres x 1536 triangles, 2 lights, colour material, display list",
-     lit_spheres_setup, lit_spheres_frame},
-    {"fill", "8 full-screen Gouraud quads, depth test, each layer in front", fill_setup,
-     fill_frame},
+     lit_spheres_setup, lit_spheres_frame, 0},
+    {"fill", "8 full-screen Gouraud quads, depth test, each layer in front", fill_setup, fill_frame,
+     0},
     {"textured", "4 tilted full-screen quads, 256^2 RGBA texture, trilinear, MODULATE",
-     textured_setup, textured_frame},
+     textured_setup, textured_frame, 0},
     {"textured_fog_blend", "textured + linear fog + SRC_ALPHA blending", textured_fog_blend_setup,
-     textured_fog_blend_frame},
+     textured_fog_blend_frame, 0},
     {"small_triangles", "40000 3-pixel triangles from client vertex arrays, depth test",
-     small_triangles_setup, small_triangles_frame},
+     small_triangles_setup, small_triangles_frame, 0},
+    /* Fixed costs and data paths (docs/performance.md's second table). */
+    {"clear", "glClear(COLOR+DEPTH) of a 1024^2 RGBA8 + depth buffer", clear_setup, clear_frame,
+     1024},
+    {"small_frame", "250^2: clear, one glBegin(GL_POLYGON) quad, glFlush", small_frame_setup,
+     small_frame_frame, 250},
+    {"tex_image", "glTexImage2D 2048^2 RGBA8 from client memory", tex_image_setup, tex_image_frame,
+     0},
+    {"tex_image_mipmap", "the same with GENERATE_MIPMAP", tex_image_mipmap_setup, tex_image_frame,
+     0},
+    {"tex_subimage", "glTexSubImage2D 512^2 into a GENERATE_MIPMAP 2048^2 texture",
+     tex_subimage_setup, tex_subimage_frame, 0},
+    {"read_pixels", "glReadPixels 1024^2 RGBA/UNSIGNED_BYTE", pixels_setup, read_pixels_frame,
+     1024},
+    {"draw_pixels", "glDrawPixels 1024^2 RGBA/UNSIGNED_BYTE", pixels_setup, draw_pixels_frame,
+     1024},
+    {"accum", "512^2: 8 glAccum(ACCUM) passes over a drawn triangle, then RETURN", accum_setup,
+     accum_frame, 512},
+    {"immediate_lit", "300k lit triangles in glBegin/glEnd (glNormal3f + glVertex3f)",
+     immediate_lit_setup, immediate_lit_frame, 0},
+    {"list_lit", "replaying a 200k-triangle lit display list", list_lit_setup, list_lit_frame, 0},
+    {"state_changes", "20k small textured quads, each after a bind, enable or blend func",
+     state_changes_setup, state_changes_frame, 0},
 };
 enum { WORKLOAD_COUNT = sizeof workloads / sizeof workloads[0] };
 
@@ -301,7 +564,9 @@ static unsigned long checksum(const unsigned char* buffer, int size) {
 }
 
 static int run(const Workload* w, int size, double seconds) {
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (w->fixed_size) size = w->fixed_size;
+    OSMesaContext ctx =
+        OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, w->frame == accum_frame ? 16 : 0, NULL);
     unsigned char* buffer = malloc((size_t)size * (size_t)size * 4);
     if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, size, size)) {
         fprintf(stderr, "gl_workloads: could not create a %dx%d RGBA OSMesa context\n", size, size);

@@ -1,6 +1,7 @@
 #pragma once
-// The framebuffer: a colour plane in any PixelFormat (RGBA8 kept as a direct array of Rgba8 for
-// the fast path), an optional 16- or 24-bit depth plane, an optional 8-bit stencil plane and an
+// The framebuffer: a colour plane in any PixelFormat (RGBA8 rows reachable as Rgba8 arrays for
+// the fast path; the plane is its own memory or memory the client lends, ExternalColor), an
+// optional 16- or 24-bit depth plane, an optional 8-bit stencil plane and an
 // optional accumulation buffer. Rows are stored bottom to top like GL window coordinates (row 0 is
 // y = 0, the bottom of the image); to_image() flips them for viewing. Clears honour the scissor
 // box and the write masks (spec 4.2.3); accum() is glAccum (4.2.4).
@@ -65,6 +66,14 @@ struct FramebufferError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
+/// Memory the client owns that the colour plane renders into instead of its own (OSMesa's
+/// render in place): row y (0 = the bottom row) starts at row0 + y * pitch bytes, so a negative
+/// pitch stores the rows top to bottom. Pixels are packed in the colour format's layout.
+struct ExternalColor {
+    std::byte* row0 = nullptr;
+    std::ptrdiff_t pitch = 0;
+};
+
 struct FramebufferConfig {
     int width = 0, height = 0;
     PixelFormat color = PixelFormat::Rgba8;
@@ -108,6 +117,23 @@ class Framebuffer {
     Framebuffer(int width, int height);
     /// Any configuration; throws FramebufferError for a bad size or bit count.
     explicit Framebuffer(const FramebufferConfig& config);
+    /// The same with the colour plane in `external` from the start (nothing of its own is
+    /// allocated); the memory's content is the image. Throws as attach_color does.
+    Framebuffer(const FramebufferConfig& config, ExternalColor external);
+    /// A copy owns its colour plane (a copy of the pixels), whoever owned the original's.
+    Framebuffer(const Framebuffer& other);
+    Framebuffer& operator=(const Framebuffer& other);
+    Framebuffer(Framebuffer&&) noexcept = default;
+    Framebuffer& operator=(Framebuffer&&) noexcept = default;
+    ~Framebuffer() = default;
+
+    /// Renders into `external` from now on: its content is the image (nothing is copied), and
+    /// the memory must outlive the attachment. Throws FramebufferError on a colour-index
+    /// buffer, for a null pointer, or when |pitch| is shorter than a row.
+    void attach_color(ExternalColor external);
+    /// Back to a plane of its own, holding a copy of the attached image.
+    void detach_color();
+    bool color_attached() const { return color_owned_.empty() && !index_; }
 
     int width() const { return config_.width; }
     int height() const { return config_.height; }
@@ -167,13 +193,16 @@ class Framebuffer {
     /// Unchecked row access for the rasterizer (row 0 = bottom). color_row exists for RGBA8
     /// only (FramebufferError otherwise); depth_row / stencil_row are null without the plane.
     Rgba8* color_row(int y) {
-        if (rgba8_.empty()) wrong_format();
-        return rgba8_.data() + static_cast<std::size_t>(y) * stride();
+        if (!rgba8_) wrong_format();
+        return reinterpret_cast<Rgba8*>(color_row_bytes(y));
     }
     const Rgba8* color_row(int y) const {
-        if (rgba8_.empty()) wrong_format();
-        return rgba8_.data() + static_cast<std::size_t>(y) * stride();
+        if (!rgba8_) wrong_format();
+        return reinterpret_cast<const Rgba8*>(color_row_bytes(y));
     }
+    /// Any RGBA format: the bytes of row y, unchecked (width() * bytes_per_pixel of them).
+    std::byte* color_row_bytes(int y) { return color_row0_ + y * color_pitch_; }
+    const std::byte* color_row_bytes(int y) const { return color_row0_ + y * color_pitch_; }
     std::uint32_t* depth_row(int y) {
         return depth_.empty() ? nullptr : depth_.data() + static_cast<std::size_t>(y) * stride();
     }
@@ -183,9 +212,10 @@ class Framebuffer {
     }
     /// Any format: the bytes of pixel (x, y), unchecked (bytes_per_pixel of format_info()).
     std::byte* color_bytes(int x, int y) {
-        return bytes_.data() +
-               (static_cast<std::size_t>(y) * stride() + static_cast<std::size_t>(x)) *
-                   static_cast<std::size_t>(info_->bytes_per_pixel);
+        return color_row_bytes(y) + static_cast<std::ptrdiff_t>(x) * info_->bytes_per_pixel;
+    }
+    const std::byte* color_bytes(int x, int y) const {
+        return color_row_bytes(y) + static_cast<std::ptrdiff_t>(x) * info_->bytes_per_pixel;
     }
 
     /// The colour plane as an 8-bit RGBA image (pixel() per pixel), top row first.
@@ -196,12 +226,19 @@ class Framebuffer {
     std::size_t checked(int x, int y) const;
     [[noreturn]] void wrong_format() const;
     void fill_color(const ViewportRect& r, Rgba c, ColorMask mask, bool dither);
+    std::size_t row_bytes() const {
+        return static_cast<std::size_t>(config_.width) *
+               static_cast<std::size_t>(info_->bytes_per_pixel);
+    }
+    void own_color_copy(const Framebuffer& from);
 
     FramebufferConfig config_;
     const PixelFormatInfo* info_;
     std::uint32_t depth_max_ = 0;
-    std::vector<Rgba8> rgba8_;     // RGBA8 only
-    std::vector<std::byte> bytes_; // every other format
+    bool rgba8_ = false;                 // an RGBA8 colour plane (color_row applies)
+    std::vector<std::byte> color_owned_; // the plane's own rows, when not attached
+    std::byte* color_row0_ = nullptr;    // row 0 of the colour plane (owned or external)
+    std::ptrdiff_t color_pitch_ = 0;     // bytes from row y to row y + 1
     std::vector<std::uint32_t> depth_;
     std::vector<std::uint8_t> stencil_;
     std::optional<AccumBuffer> accum_;

@@ -59,18 +59,29 @@ Rgba dither_for_format(const PixelFormatInfo& info, Rgba c, int x, int y) {
 
 Framebuffer::Framebuffer(int width, int height) : Framebuffer(FramebufferConfig{width, height}) {}
 
-Framebuffer::Framebuffer(const FramebufferConfig& config)
+Framebuffer::Framebuffer(const FramebufferConfig& config) : Framebuffer(config, ExternalColor{}) {}
+
+Framebuffer::Framebuffer(const FramebufferConfig& config, ExternalColor external)
     : config_(config), info_(&pixel_format_info(config.color)) {
     check_config(config);
     const std::size_t n =
         static_cast<std::size_t>(config.width) * static_cast<std::size_t>(config.height);
     if (config.index_bits > 0) {
+        if (external.row0)
+            throw FramebufferError("Framebuffer: a colour-index buffer keeps its own indices "
+                                   "(no external colour memory)");
         index_.emplace(config.width, config.height, config.index_bits);
         palette_ = Palette::grayscale(config.index_bits);
-    } else if (config.color == PixelFormat::Rgba8) {
-        rgba8_.assign(n, Rgba8{});
     } else {
-        bytes_.assign(n * static_cast<std::size_t>(info_->bytes_per_pixel), std::byte{0});
+        rgba8_ = config.color == PixelFormat::Rgba8;
+        if (external.row0) {
+            attach_color(external);
+        } else {
+            color_owned_.assign(n * static_cast<std::size_t>(info_->bytes_per_pixel), std::byte{0});
+            color_row0_ = color_owned_.data();
+            color_pitch_ = static_cast<std::ptrdiff_t>(row_bytes());
+            if (!rgba8_) clear_color({0, 0, 0, 0}); // the packed encoding of zero (alpha 1)
+        }
     }
     if (config.depth_bits > 0) {
         depth_max_ = config.depth_bits == 32 ? kDepth32FMax : (1u << config.depth_bits) - 1u;
@@ -78,8 +89,52 @@ Framebuffer::Framebuffer(const FramebufferConfig& config)
     }
     if (config.stencil_bits > 0) stencil_.assign(n, 0);
     if (config.accum_bits > 0) accum_.emplace(config.width, config.height);
-    if (!bytes_.empty())
-        clear_color({0, 0, 0, 0}); // the packed encoding of zero (alpha absent = 1)
+}
+
+Framebuffer::Framebuffer(const Framebuffer& other)
+    : config_(other.config_), info_(other.info_), depth_max_(other.depth_max_),
+      rgba8_(other.rgba8_), depth_(other.depth_), stencil_(other.stencil_), accum_(other.accum_),
+      index_(other.index_), palette_(other.palette_) {
+    own_color_copy(other);
+}
+
+Framebuffer& Framebuffer::operator=(const Framebuffer& other) {
+    if (this != &other) *this = Framebuffer(other);
+    return *this;
+}
+
+void Framebuffer::own_color_copy(const Framebuffer& from) {
+    if (from.index_) {
+        color_owned_.clear();
+        color_row0_ = nullptr, color_pitch_ = 0;
+        return;
+    }
+    std::vector<std::byte> rows(row_bytes() * static_cast<std::size_t>(height()));
+    for (int y = 0; y < height(); ++y)
+        std::memcpy(rows.data() + static_cast<std::size_t>(y) * row_bytes(),
+                    from.color_row_bytes(y), row_bytes());
+    color_owned_ = std::move(rows);
+    color_row0_ = color_owned_.data();
+    color_pitch_ = static_cast<std::ptrdiff_t>(row_bytes());
+}
+
+void Framebuffer::attach_color(ExternalColor external) {
+    if (index_) not_index();
+    if (!external.row0)
+        throw FramebufferError("Framebuffer::attach_color: no memory (null row pointer)");
+    const auto row = static_cast<std::ptrdiff_t>(row_bytes());
+    if (external.pitch < row && external.pitch > -row)
+        throw FramebufferError("Framebuffer::attach_color: rows of " +
+                               std::to_string(external.pitch) + " bytes cannot hold " +
+                               std::to_string(row) + "-byte rows");
+    color_row0_ = external.row0;
+    color_pitch_ = external.pitch;
+    color_owned_ = {};
+}
+
+void Framebuffer::detach_color() {
+    if (index_ || !color_attached()) return;
+    own_color_copy(*this);
 }
 
 void Framebuffer::not_index() const {
@@ -132,34 +187,34 @@ std::size_t Framebuffer::checked(int x, int y) const {
 }
 
 Rgba Framebuffer::read_color(int x, int y) const {
-    const std::size_t i = checked(x, y);
-    if (!rgba8_.empty()) {
-        const Rgba8 p = rgba8_[i];
+    checked(x, y);
+    if (rgba8_) {
+        const Rgba8 p = color_row(y)[x];
         return {p.r / 255.0f, p.g / 255.0f, p.b / 255.0f, p.a / 255.0f};
     }
     if (index_) return palette_->at(index_->load(x, y));
     const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
-    return unpack(config_.color, std::span<const std::byte>(bytes_.data() + i * bpp, bpp));
+    return unpack(config_.color, std::span<const std::byte>(color_bytes(x, y), bpp));
 }
 
 void Framebuffer::store_color(int x, int y, Rgba c, bool clamp) {
-    const std::size_t i = checked(x, y);
+    checked(x, y);
     if (index_)
         throw FramebufferError("Framebuffer::store_color: the colour buffer holds colour indices");
-    if (!rgba8_.empty()) {
-        rgba8_[i] = to_rgba8(c);
+    if (rgba8_) {
+        color_row(y)[x] = to_rgba8(c);
         return;
     }
     const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
-    pack(config_.color, c, std::span<std::byte>(bytes_.data() + i * bpp, bpp), PackOptions{clamp});
+    pack(config_.color, c, std::span<std::byte>(color_bytes(x, y), bpp), PackOptions{clamp});
 }
 
 Rgba8 Framebuffer::pixel(int x, int y) const {
-    const std::size_t i = checked(x, y);
-    if (!rgba8_.empty()) return rgba8_[i];
+    checked(x, y);
+    if (rgba8_) return color_row(y)[x];
     if (index_) return to_rgba8(palette_->at(index_->load(x, y)));
     if (info_->srgb) { // the encoded bytes, as a display shows them
-        const auto* p = bytes_.data() + i * static_cast<std::size_t>(info_->bytes_per_pixel);
+        const std::byte* p = color_bytes(x, y);
         return {static_cast<std::uint8_t>(p[0]), static_cast<std::uint8_t>(p[1]),
                 static_cast<std::uint8_t>(p[2]), static_cast<std::uint8_t>(p[3])};
     }
@@ -167,9 +222,9 @@ Rgba8 Framebuffer::pixel(int x, int y) const {
 }
 
 void Framebuffer::set_pixel(int x, int y, Rgba8 c) {
-    const std::size_t i = checked(x, y);
-    if (rgba8_.empty()) wrong_format();
-    rgba8_[i] = c;
+    checked(x, y);
+    if (!rgba8_) wrong_format();
+    color_row(y)[x] = c;
 }
 
 std::uint32_t Framebuffer::depth(int x, int y) const {
@@ -211,15 +266,17 @@ void Framebuffer::fill_color(const ViewportRect& r, Rgba c, ColorMask mask, bool
             }
         return;
     }
-    // The dithered clear colour depends only on (x mod 4, y mod 4): pack the 16 pixels once.
+    // The dithered clear colour depends only on (x mod 4, y mod 4): pack the 16 pixels once,
+    // spread them over 4 rows of the rectangle's width, and copy those rows.
     const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
-    std::vector<std::byte> pattern(16 * bpp);
-    for (int j = 0; j < 4; ++j)
+    const int phases = dither ? 4 : 1;
+    std::vector<std::byte> pattern(static_cast<std::size_t>(phases * 4) * bpp);
+    for (int j = 0; j < phases; ++j)
         for (int i = 0; i < 4; ++i) {
             const Rgba v = dither ? dither_for_format(*info_, c, i, j) : c;
             const std::span<std::byte> out(
                 pattern.data() + static_cast<std::size_t>(j * 4 + i) * bpp, bpp);
-            if (!rgba8_.empty()) {
+            if (rgba8_) {
                 const Rgba8 p = to_rgba8(v);
                 const std::uint8_t b[4] = {p.r, p.g, p.b, p.a};
                 std::memcpy(out.data(), b, 4);
@@ -227,29 +284,24 @@ void Framebuffer::fill_color(const ViewportRect& r, Rgba c, ColorMask mask, bool
                 pack(config_.color, v, out);
             }
         }
-    std::byte* base = rgba8_.empty() ? bytes_.data() : reinterpret_cast<std::byte*>(rgba8_.data());
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        std::byte* row = base + static_cast<std::size_t>(y) * stride() * bpp;
-        const std::byte* pat = pattern.data() + static_cast<std::size_t>(y & 3) * 4 * bpp;
-        for (int x = r.x; x < r.x + r.width; ++x)
-            std::memcpy(row + static_cast<std::size_t>(x) * bpp,
-                        pat + static_cast<std::size_t>(x & 3) * bpp, bpp);
-    }
+    const std::size_t span = static_cast<std::size_t>(r.width) * bpp;
+    std::vector<std::byte> rows(static_cast<std::size_t>(phases) * span);
+    for (int j = 0; j < phases; ++j)
+        for (int x = 0; x < r.width; ++x)
+            std::memcpy(rows.data() + static_cast<std::size_t>(j) * span +
+                            static_cast<std::size_t>(x) * bpp,
+                        pattern.data() + static_cast<std::size_t>(j * 4 + ((r.x + x) & 3)) * bpp,
+                        bpp);
+    for (int y = r.y; y < r.y + r.height; ++y)
+        std::memcpy(color_bytes(r.x, y), rows.data() + static_cast<std::size_t>(y % phases) * span,
+                    span);
 }
 
 void Framebuffer::clear_color(Rgba c) {
     if (index_)
         throw FramebufferError("Framebuffer::clear_color: the colour buffer holds colour indices "
                                "(clear it with ClearRequest::index_value)");
-    if (!rgba8_.empty()) {
-        std::fill(rgba8_.begin(), rgba8_.end(), to_rgba8(c));
-        return;
-    }
-    const auto bpp = static_cast<std::size_t>(info_->bytes_per_pixel);
-    std::vector<std::byte> px(bpp);
-    pack(config_.color, c, px);
-    for (std::size_t i = 0; i < bytes_.size(); i += bpp)
-        std::copy(px.begin(), px.end(), bytes_.begin() + static_cast<std::ptrdiff_t>(i));
+    fill_color(ViewportRect{0, 0, width(), height()}, c, ColorMask{}, false);
 }
 
 void Framebuffer::clear_depth(double z) {

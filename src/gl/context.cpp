@@ -109,16 +109,21 @@ const RenderState& Context::render_state() {
     return draw_state_;
 }
 
-void Context::bind_drawable(int width, int height) {
-    if (!framebuffer_ || framebuffer_->width() != width || framebuffer_->height() != height ||
-        framebuffer_->config().color != color_format) {
+void Context::bind_drawable(int width, int height, ExternalColor external) {
+    if (framebuffer_ && framebuffer_->width() == width && framebuffer_->height() == height &&
+        framebuffer_->config().color == color_format) {
+        if (external.row0)
+            framebuffer_->attach_color(external);
+        else
+            framebuffer_->detach_color();
+    } else {
         FramebufferConfig config;
         config.width = width, config.height = height;
         config.color = color_format;
         config.depth_bits = depth_bits, config.stencil_bits = stencil_bits;
         config.accum_bits = accum_bits;
         config.index_bits = index_bits;
-        framebuffer_ = std::make_unique<Framebuffer>(config);
+        framebuffer_ = std::make_unique<Framebuffer>(config, external);
     }
     if (!drawable_bound_once_) {
         // Spec 2.11.1 / 4.1.2: the first binding of a drawable sets viewport and scissor box.

@@ -161,8 +161,10 @@ class Context {
 
     // --- drawable ------------------------------------------------------------------------
     /// Creates or resizes the framebuffer (OSMesaMakeCurrent with a new size). The first
-    /// binding sets the viewport and scissor box to the whole drawable (spec 2.11.1).
-    void bind_drawable(int width, int height);
+    /// binding sets the viewport and scissor box to the whole drawable (spec 2.11.1). With
+    /// `external` memory the colour plane renders in place there (its content is the image);
+    /// without, the framebuffer keeps (or takes back) a colour plane of its own.
+    void bind_drawable(int width, int height, ExternalColor external = {});
     /// The ancillary buffers the drawable has (OSMesa depth/stencil/accum bits), set before the
     /// first bind_drawable: depth 0, 16 or 24; stencil 0 or 8; accumulation 0 or 16.
     int depth_bits = 24, stencil_bits = 0, accum_bits = 0;

@@ -1,13 +1,17 @@
 // The OSMesa-compatible offscreen API: contexts that render into a buffer the client owns.
-// Candela renders into its own framebuffer and delivers the image into the client buffer on
-// glFinish/glFlush (as Mesa's OSMesa does: the buffer is valid after glFinish), in the client's
-// pixel format and row order.
+// Where the client's pixels have the layout of a Candela colour format (RGBA with UNSIGNED_BYTE,
+// UNSIGNED_SHORT or FLOAT; RGB_565) Candela renders in place, straight into the client buffer,
+// as Mesa does: nothing is copied, and what the program writes into its buffer is what Candela
+// draws on. Other layouts (BGRA, ARGB, RGB, BGR, colour index) render into Candela's own
+// framebuffer and are delivered into the client buffer on glFinish/glFlush (the buffer is valid
+// after glFinish, as in Mesa), in the client's pixel format and row order.
 #include "gl/context.hpp"
 
 #include <GL/osmesa.h>
 
 #include <dlfcn.h>
 
+#include <bit>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -69,6 +73,29 @@ candela::PixelFormat render_format(GLenum format, GLenum type) {
                                      : PixelFormat::Rgba8;
 }
 
+/// Whether the client's pixels are laid out as the colour format Candela renders into for them
+/// (render_format): RGBA8, RGBA16 and RGBA32F store R, G, B, A in that order in native-endian
+/// channels, RGB565 one native-endian 16-bit word; OSMESA_ROW_LENGTH must leave room for a row.
+bool renders_in_place(const osmesa_context& c, GLsizei width) {
+    if (std::endian::native != std::endian::little) return false; // formats are little-endian
+    if (c.format != OSMESA_RGBA && c.format != OSMESA_RGB_565) return false;
+    return c.row_length == 0 || c.row_length >= width;
+}
+
+/// The client buffer (`buffer` of `type`, w x h, with the context's ROW_LENGTH and Y_UP) as the
+/// framebuffer's colour rows (row 0 at the bottom), or nothing when Candela keeps its own
+/// colour plane and delivers.
+candela::ExternalColor client_rows(const osmesa_context& c, void* buffer, GLenum type, GLsizei w,
+                                   GLsizei h) {
+    if (!buffer || !renders_in_place(c, w)) return {};
+    const std::size_t pixel_bytes = c.format == OSMESA_RGB_565 ? 2 : 4 * bytes_per_channel(type);
+    const auto pitch = static_cast<std::ptrdiff_t>(
+        static_cast<std::size_t>(c.row_length > 0 ? c.row_length : w) * pixel_bytes);
+    auto* base = static_cast<std::byte*>(buffer);
+    if (c.y_up) return {base, pitch};
+    return {base + static_cast<std::ptrdiff_t>(h - 1) * pitch, -pitch};
+}
+
 /// Writes one pixel's channels into the client buffer in the client's type. Float buffers get
 /// the stored values as they are (beyond [0, 1] when fragment clamping is off).
 void put_channels(const osmesa_context& c, const candela::Rgba& p, unsigned char* dst,
@@ -112,7 +139,7 @@ void deliver_indices(const osmesa_context& c, const Framebuffer& fb) {
 
 /// Writes the framebuffer into the client buffer (glFinish/glFlush).
 void deliver(const osmesa_context& c, const Framebuffer& fb) {
-    if (!c.buffer) return;
+    if (!c.buffer || fb.color_attached()) return; // rendered in place
     if (c.format == OSMESA_COLOR_INDEX) return deliver_indices(c, fb);
     const int w = std::min<int>(c.width, fb.width()), h = std::min<int>(c.height, fb.height());
     const std::size_t row_pixels =
@@ -236,7 +263,7 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum typ
         return GL_FALSE;
     try {
         c->gl.color_format = render_format(c->format, type);
-        c->gl.bind_drawable(w, h);
+        c->gl.bind_drawable(w, h, client_rows(*c, buffer, type, w, h));
     } catch (const std::exception&) {
         return GL_FALSE;
     }
@@ -262,7 +289,15 @@ void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
     } else if (pname == OSMESA_Y_UP) {
         c->y_up = value != 0;
     } else {
-        c->gl.record_error(GL_INVALID_ENUM);
+        return c->gl.record_error(GL_INVALID_ENUM);
+    }
+    // The rows the framebuffer renders into move with the client's layout.
+    if (!c->buffer) return;
+    try {
+        c->gl.bind_drawable(c->width, c->height,
+                            client_rows(*c, c->buffer, c->type, c->width, c->height));
+    } catch (const std::exception&) {
+        c->gl.record_error(GL_OUT_OF_MEMORY);
     }
 }
 
