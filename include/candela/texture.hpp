@@ -67,6 +67,8 @@ Rgba expand_base_format(BaseFormat base, Rgba components);
 /// chosen per Table 3.15 (L = R, I = R, A = A), quantized per the precision (unorm formats clamp
 /// to [0,1] and round to nearest; float formats keep any value), then expanded per Table 3.20.
 Rgba convert_to_texel(TextureFormat format, Rgba color);
+/// convert_to_texel for a format known to be valid (is_valid), without checking it.
+Rgba convert_valid_texel(TextureFormat format, Rgba color);
 
 /// One mipmap level (or one cube face of one level). 1D and 2D images have depth 1; a 3D image
 /// (EXT_texture3D, GL 1.2) is `depth` 2D images stacked along r.
@@ -93,6 +95,21 @@ class TextureImage {
     /// dims outside 1..3 (and as the constructors do).
     static TextureImage with_border(int dims, int width, int height, int depth,
                                     TextureFormat format, std::span<const Rgba> texels);
+
+    /// An image from texels already stored (each what convert_to_texel returns for the
+    /// format, as TexelConverter makes them), taken as they are: the upload paths convert
+    /// once, straight from the client's bytes. border_dims 0: no border; 1 to 3: sizes and
+    /// texels include a border of width 1 on that many axes, as with_border. Throws as the
+    /// constructors and with_border do.
+    static TextureImage from_stored(int border_dims, int width, int height, int depth,
+                                    TextureFormat format, std::vector<Rgba> texels);
+    /// glTexSubImage: overwrites the w x h x d box at (x, y, z) of the stored texels (border
+    /// texels included: stored coordinates start at the border) with texels already stored
+    /// (as from_stored), row-major, image after image. Throws std::out_of_range for a box
+    /// outside the stored image and std::invalid_argument for a size mismatch.
+    void replace_stored(int x, int y, int z, int w, int h, int d, std::span<const Rgba> texels);
+    /// Every stored texel, for overwriting with stored values (Texture::overwrite_stored).
+    std::span<Rgba> stored_texels() { return texels_; }
 
     static constexpr int kMaxSize = 1 << 15;
 
@@ -129,6 +146,11 @@ class TextureImage {
     }
 
   private:
+    /// An image of the sizes and format with no texels yet, after every check of the
+    /// constructors (border_dims 0) or with_border (1 to 3); `count` texels are to come.
+    static TextureImage shaped(int border_dims, int width, int height, int depth,
+                               TextureFormat format, std::size_t count);
+
     int width_ = 0, height_ = 0, depth_ = 0;
     int border_ = 0, bx_ = 0, by_ = 0, bz_ = 0; // border width, and per axis whether it has it
     TextureFormat format_{};
@@ -191,6 +213,13 @@ class Texture {
     void set_face_image(CubeFace face, int level, TextureImage image);
     /// An empty image when the level was never specified (or is outside [0, kMaxLevels)).
     const TextureImage& image(int level, CubeFace face = CubeFace::PositiveX) const;
+    /// TextureImage::replace_stored on an image that is specified (std::invalid_argument if not).
+    void replace_stored(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
+                        std::span<const Rgba> texels);
+    /// The stored texels of a specified image (border included, row-major, image after image)
+    /// to be overwritten in place with texels already stored (as from_stored takes them):
+    /// glTexImage of an image of the same shape again. std::invalid_argument if not specified.
+    std::span<Rgba> overwrite_stored(int level, CubeFace face);
 
     const SamplerParams& params() const { return params_; }
     /// Throws std::invalid_argument for negative base/max levels or NaN LODs.
@@ -214,6 +243,11 @@ class Texture {
     /// drop the last source row / column / image.
     /// Throws std::logic_error when the base level is empty.
     void generate_mipmaps();
+    /// The same after a change to the base texels [x0, x1) x [y0, y1) of one face: each level
+    /// recomputes only the texels whose 2x2 box reaches the changed ones, with the same values
+    /// generate_mipmaps gives. Images with a border, 3D images and levels not yet of the
+    /// generated size are generated whole.
+    void generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1);
 
   private:
     std::vector<TextureImage>& levels(CubeFace face);
@@ -222,6 +256,9 @@ class Texture {
     TextureTarget target_;
     SamplerParams params_;
     std::array<std::vector<TextureImage>, 6> faces_;
+    // Per face, the levels generate_mipmaps made and nothing has replaced since: only those
+    // can be brought up to date region by region.
+    std::array<std::array<bool, kMaxLevels>, 6> generated_{};
     bool complete_ = false;
     std::string incomplete_reason_;
     Rgba border_texel_{};

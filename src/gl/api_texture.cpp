@@ -9,7 +9,8 @@
 #include "gl/pixel_types.hpp"
 #include "gl/pixel_unpack.hpp"
 #include "gl/texture_compression.hpp"
-#include "gl/texture_unpack.hpp" // packed pixels and pixel transfer in TexImage
+#include "gl/texture_unpack.hpp"       // packed pixels and pixel transfer in TexImage
+#include "gl/texture_unpack_bytes.hpp" // the UNSIGNED_BYTE fast path
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -202,12 +203,9 @@ TextureImage make_image(TextureTarget t, ImageSize s, GLint border, TextureForma
     return TextureImage::with_border(target_dims(t), s.w, s.h, s.d, f, texels);
 }
 
-void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureImage image) {
+/// What follows a level's new texels: its internal format, and GENERATE_MIPMAP's levels.
+void set_level_format(Context& ctx, ImageTarget it, GLint level, GLint ifmt) {
     TextureObject& obj = bound_object(ctx, it.target);
-    if (it.target == TextureTarget::CubeMap)
-        obj.texture->set_face_image(it.face, level, std::move(image));
-    else
-        obj.texture->set_image(level, std::move(image));
     obj.internal_format[static_cast<std::size_t>(it.face)][static_cast<std::size_t>(level)] =
         static_cast<GLenum>(ifmt);
     // An empty base image (a legal zero size, or a border with nothing inside) has no levels
@@ -215,6 +213,15 @@ void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureIma
     if (obj.generate_mipmap && level == obj.texture->params().base_level &&
         !obj.texture->image(level).empty())
         obj.texture->generate_mipmaps();
+}
+
+void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureImage image) {
+    TextureObject& obj = bound_object(ctx, it.target);
+    if (it.target == TextureTarget::CubeMap)
+        obj.texture->set_face_image(it.face, level, std::move(image));
+    else
+        obj.texture->set_image(level, std::move(image));
+    set_level_format(ctx, it, level, ifmt);
 }
 
 /// Records a glTexImage/glTexSubImage into the list being compiled (packed pixels and pixel
@@ -319,8 +326,29 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
         return ctx->record_error(GL_INVALID_VALUE);
     try {
         std::vector<Rgba> texels;
-        unpack_any(*ctx, dims, s, format, type, pixels, texels);
-        set_level(*ctx, *it, level, ifmt, make_image(it->target, s, border, *tf, texels));
+        if (dims < 3 && takes_bytes_path(format, type, pixels, ctx->pixels.transfer)) {
+            const TexelConverter convert(*tf);
+            const int border_dims = border == 0 ? 0 : target_dims(it->target);
+            TextureObject& obj = bound_object(*ctx, it->target);
+            const TextureImage& old = obj.texture->image(level, it->face);
+            if (old.stored_width() == s.w && old.stored_height() == s.h &&
+                old.stored_depth() == s.d && old.format() == *tf && old.border() == border) {
+                // The same shape again (a streamed image): straight into the storage it has,
+                // which spares a copy and the allocator's fresh pages.
+                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert,
+                                         obj.texture->overwrite_stored(level, it->face));
+                set_level_format(*ctx, *it, level, ifmt);
+            } else {
+                texels.resize(static_cast<std::size_t>(s.w) * static_cast<std::size_t>(s.h));
+                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, texels);
+                set_level(
+                    *ctx, *it, level, ifmt,
+                    TextureImage::from_stored(border_dims, s.w, s.h, s.d, *tf, std::move(texels)));
+            }
+        } else {
+            unpack_any(*ctx, dims, s, format, type, pixels, texels);
+            set_level(*ctx, *it, level, ifmt, make_image(it->target, s, border, *tf, texels));
+        }
     } catch (const std::bad_alloc&) {
         ctx->record_error(GL_OUT_OF_MEMORY);
     } catch (const std::exception&) {
@@ -367,29 +395,24 @@ void tex_sub_image(GLenum target, GLint level, ImageOffset o, ImageSize s, GLenu
         outside(o.z, s.d, old.depth(), bz))
         return ctx->record_error(GL_INVALID_VALUE);
     if (!pixels || s.w == 0 || s.h == 0 || s.d == 0) return;
+    // The region's texels, converted once, then written over the stored ones in place.
     std::vector<Rgba> sub;
-    unpack_any(*ctx, dims, s, format, type, pixels, sub);
-    // Stored texels are already expanded; re-storing them through the same format is exact.
-    const auto at = [](int i, int j, int k, int w, int h) {
-        return (static_cast<std::size_t>(k) * static_cast<std::size_t>(h) +
-                static_cast<std::size_t>(j)) *
-                   static_cast<std::size_t>(w) +
-               static_cast<std::size_t>(i);
-    };
-    std::vector<Rgba> texels(at(0, 0, sd, sw, sh));
-    for (int k = 0; k < sd; ++k)
-        for (int j = 0; j < sh; ++j)
-            for (int i = 0; i < sw; ++i)
-                texels[at(i, j, k, sw, sh)] = old.texel_unchecked(i - bx, j - by, k - bz);
-    for (int k = 0; k < s.d; ++k)
-        for (int j = 0; j < s.h; ++j)
-            for (int i = 0; i < s.w; ++i)
-                texels[at(o.x + bx + i, o.y + by + j, o.z + bz + k, sw, sh)] =
-                    sub[at(i, j, k, s.w, s.h)];
-    const GLenum ifmt =
-        obj.internal_format[static_cast<std::size_t>(it->face)][static_cast<std::size_t>(level)];
-    set_level(*ctx, *it, level, static_cast<GLint>(ifmt),
-              make_image(it->target, {sw, sh, sd}, old.border(), old.format(), texels));
+    try {
+        const TexelConverter convert(old.format());
+        if (dims < 3 && takes_bytes_path(format, type, pixels, ctx->pixels.transfer)) {
+            sub.resize(static_cast<std::size_t>(s.w) * static_cast<std::size_t>(s.h));
+            stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, sub);
+        } else {
+            unpack_any(*ctx, dims, s, format, type, pixels, sub);
+            for (Rgba& c : sub) c = convert(c);
+        }
+    } catch (const std::bad_alloc&) {
+        return ctx->record_error(GL_OUT_OF_MEMORY);
+    }
+    obj.texture->replace_stored(level, it->face, o.x + bx, o.y + by, o.z + bz, s.w, s.h, s.d, sub);
+    // GENERATE_MIPMAP: the levels below follow the base, only where the region reaches.
+    if (obj.generate_mipmap && level == obj.texture->params().base_level)
+        obj.texture->generate_mipmaps(it->face, o.x, o.y, o.x + s.w, o.y + s.h);
 }
 
 std::optional<MinFilter> min_filter_from_gl(GLenum f) {

@@ -3,6 +3,8 @@
 
 #include "candela/texture.hpp"
 
+#include "candela/texel_converter.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,23 +37,50 @@ TextureImage::TextureImage(int width, int height, TextureFormat format,
     : TextureImage(width, height, 1, format, texels) {}
 
 TextureImage::TextureImage(int width, int height, int depth, TextureFormat format,
-                           std::span<const Rgba> texels)
-    : width_(width), height_(height), depth_(depth), format_(format) {
-    if (width < 0 || height < 0 || depth < 0 || width > kMaxSize || height > kMaxSize ||
-        depth > kMaxSize)
-        throw std::invalid_argument("TextureImage: size " + size_text(width, height, depth) +
-                                    " outside [0, " + std::to_string(kMaxSize) + "]");
+                           std::span<const Rgba> texels) {
+    *this = shaped(0, width, height, depth, format, texels.size());
+    texels_.reserve(texels.size());
+    const TexelConverter convert(format);
+    for (const Rgba& c : texels) texels_.push_back(convert(c));
+}
+
+TextureImage TextureImage::shaped(int border_dims, int width, int height, int depth,
+                                  TextureFormat format, std::size_t count) {
+    const char* who = border_dims == 0 ? "TextureImage" : "TextureImage::with_border";
+    TextureImage img;
+    if (border_dims == 0) {
+        if (width < 0 || height < 0 || depth < 0 || width > kMaxSize || height > kMaxSize ||
+            depth > kMaxSize)
+            throw std::invalid_argument("TextureImage: size " + size_text(width, height, depth) +
+                                        " outside [0, " + std::to_string(kMaxSize) + "]");
+        img.width_ = width, img.height_ = height, img.depth_ = depth;
+    } else {
+        if (border_dims < 1 || border_dims > 3)
+            throw std::invalid_argument("TextureImage::with_border: dims " +
+                                        std::to_string(border_dims) + " outside [1, 3]");
+        const int bx = 1, by = border_dims >= 2 ? 1 : 0, bz = border_dims >= 3 ? 1 : 0;
+        if (width < 2 * bx || height < 2 * by || depth < 2 * bz)
+            throw std::invalid_argument("TextureImage::with_border: size " +
+                                        size_text(width, height, depth) +
+                                        " has no room for a border of width 1");
+        if (width - 2 * bx > kMaxSize || height - 2 * by > kMaxSize || depth - 2 * bz > kMaxSize)
+            throw std::invalid_argument("TextureImage::with_border: size " +
+                                        size_text(width, height, depth) + " above " +
+                                        std::to_string(kMaxSize) + " plus the border");
+        img.border_ = 1, img.bx_ = bx, img.by_ = by, img.bz_ = bz;
+        img.width_ = width - 2 * bx, img.height_ = height - 2 * by, img.depth_ = depth - 2 * bz;
+    }
     if (!is_valid(format))
-        throw std::invalid_argument("TextureImage: invalid internal format (base " +
+        throw std::invalid_argument(std::string(who) + ": invalid internal format (base " +
                                     std::to_string(static_cast<int>(format.base)) + ", precision " +
                                     std::to_string(static_cast<int>(format.precision)) + ")");
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                           static_cast<std::size_t>(depth);
-    if (texels.size() != n)
-        throw std::invalid_argument("TextureImage: " + std::to_string(texels.size()) +
+    if (count != n)
+        throw std::invalid_argument(std::string(who) + ": " + std::to_string(count) +
                                     " texels for a " + size_text(width, height, depth) + " image");
-    texels_.reserve(n);
-    for (const Rgba& c : texels) texels_.push_back(convert_to_texel(format, c));
+    img.format_ = format;
+    return img;
 }
 
 TextureImage TextureImage::filled(int width, int height, TextureFormat format, Rgba color) {
@@ -74,33 +103,42 @@ TextureImage TextureImage::filled(int width, int height, int depth, TextureForma
 
 TextureImage TextureImage::with_border(int dims, int width, int height, int depth,
                                        TextureFormat format, std::span<const Rgba> texels) {
-    if (dims < 1 || dims > 3)
-        throw std::invalid_argument("TextureImage::with_border: dims " + std::to_string(dims) +
-                                    " outside [1, 3]");
-    const int bx = 1, by = dims >= 2 ? 1 : 0, bz = dims >= 3 ? 1 : 0;
-    if (width < 2 * bx || height < 2 * by || depth < 2 * bz)
-        throw std::invalid_argument("TextureImage::with_border: size " +
-                                    size_text(width, height, depth) +
-                                    " has no room for a border of width 1");
-    if (width - 2 * bx > kMaxSize || height - 2 * by > kMaxSize || depth - 2 * bz > kMaxSize)
-        throw std::invalid_argument("TextureImage::with_border: size " +
-                                    size_text(width, height, depth) + " above " +
-                                    std::to_string(kMaxSize) + " plus the border");
-    if (!is_valid(format))
-        throw std::invalid_argument("TextureImage::with_border: invalid internal format");
-    TextureImage img;
-    img.format_ = format;
-    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                          static_cast<std::size_t>(depth);
-    if (texels.size() != n)
-        throw std::invalid_argument("TextureImage::with_border: " + std::to_string(texels.size()) +
-                                    " texels for a " + size_text(width, height, depth) + " image");
-    img.texels_.clear();
-    img.texels_.reserve(n);
-    for (const Rgba& c : texels) img.texels_.push_back(convert_to_texel(format, c));
-    img.border_ = 1, img.bx_ = bx, img.by_ = by, img.bz_ = bz;
-    img.width_ = width - 2 * bx, img.height_ = height - 2 * by, img.depth_ = depth - 2 * bz;
+    TextureImage img = shaped(dims, width, height, depth, format, texels.size());
+    img.texels_.reserve(texels.size());
+    const TexelConverter convert(format);
+    for (const Rgba& c : texels) img.texels_.push_back(convert(c));
     return img;
+}
+
+TextureImage TextureImage::from_stored(int border_dims, int width, int height, int depth,
+                                       TextureFormat format, std::vector<Rgba> texels) {
+    TextureImage img = shaped(border_dims, width, height, depth, format, texels.size());
+    img.texels_ = std::move(texels);
+    return img;
+}
+
+void TextureImage::replace_stored(int x, int y, int z, int w, int h, int d,
+                                  std::span<const Rgba> texels) {
+    const int sw = stored_width(), sh = stored_height(), sd = stored_depth();
+    if (x < 0 || y < 0 || z < 0 || w < 0 || h < 0 || d < 0 || x + w > sw || y + h > sh ||
+        z + d > sd)
+        throw std::out_of_range("TextureImage::replace_stored: box at (" + std::to_string(x) +
+                                ", " + std::to_string(y) + ", " + std::to_string(z) + ") of " +
+                                size_text(w, h, d) + " outside " + size_text(sw, sh, sd));
+    const auto row = static_cast<std::size_t>(w);
+    if (texels.size() != row * static_cast<std::size_t>(h) * static_cast<std::size_t>(d))
+        throw std::invalid_argument(
+            "TextureImage::replace_stored: " + std::to_string(texels.size()) + " texels for a " +
+            size_text(w, h, d) + " box");
+    const Rgba* src = texels.data();
+    for (int k = 0; k < d; ++k)
+        for (int j = 0; j < h; ++j, src += row) {
+            const std::size_t at = (static_cast<std::size_t>(z + k) * static_cast<std::size_t>(sh) +
+                                    static_cast<std::size_t>(y + j)) *
+                                       static_cast<std::size_t>(sw) +
+                                   static_cast<std::size_t>(x);
+            std::copy(src, src + row, texels_.begin() + static_cast<std::ptrdiff_t>(at));
+        }
 }
 
 Rgba TextureImage::texel(int i, int j, int k) const {
@@ -135,6 +173,7 @@ void Texture::set_image(int level, TextureImage image) {
         throw std::invalid_argument("Texture::set_image: a 1D or 2D image has depth 1, got " +
                                     std::to_string(image.depth()));
     levels(CubeFace::PositiveX)[static_cast<std::size_t>(level)] = std::move(image);
+    generated_[0][static_cast<std::size_t>(level)] = false;
     update();
 }
 
@@ -150,7 +189,29 @@ void Texture::set_face_image(CubeFace face, int level, TextureImage image) {
         throw std::invalid_argument("Texture::set_face_image: cube faces are square, got " +
                                     size_text(image.width(), image.height()));
     levels(face)[static_cast<std::size_t>(level)] = std::move(image);
+    generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
     update();
+}
+
+void Texture::replace_stored(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
+                             std::span<const Rgba> texels) {
+    if (level < 0 || level >= kMaxLevels || static_cast<int>(face) >= face_count() ||
+        image(level, face).empty())
+        throw std::invalid_argument("Texture::replace_stored: level " + std::to_string(level) +
+                                    " of face " + std::to_string(static_cast<int>(face)) +
+                                    " is not specified");
+    levels(face)[static_cast<std::size_t>(level)].replace_stored(x, y, z, w, h, d, texels);
+    generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
+}
+
+std::span<Rgba> Texture::overwrite_stored(int level, CubeFace face) {
+    if (level < 0 || level >= kMaxLevels || static_cast<int>(face) >= face_count() ||
+        image(level, face).empty())
+        throw std::invalid_argument("Texture::overwrite_stored: level " + std::to_string(level) +
+                                    " of face " + std::to_string(static_cast<int>(face)) +
+                                    " is not specified");
+    generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
+    return levels(face)[static_cast<std::size_t>(level)].stored_texels();
 }
 
 const TextureImage& Texture::image(int level, CubeFace face) const {
@@ -226,23 +287,27 @@ void Texture::update() {
 
 namespace {
 
+/// Texel (i, j) of the level below a 2D (or 1D) image: the mean of its 2x2 box (odd sizes drop
+/// the last row / column), not yet converted.
+Rgba box_2x2(const TextureImage& src, int i, int j) {
+    const int i0 = std::min(2 * i, src.width() - 1), i1 = std::min(2 * i + 1, src.width() - 1);
+    const int j0 = std::min(2 * j, src.height() - 1);
+    const int j1 = std::min(2 * j + 1, src.height() - 1);
+    const Rgba a = src.texel_unchecked(i0, j0), b = src.texel_unchecked(i1, j0);
+    const Rgba c = src.texel_unchecked(i0, j1), d = src.texel_unchecked(i1, j1);
+    return {(a.r + b.r + c.r + d.r) * 0.25f, (a.g + b.g + c.g + d.g) * 0.25f,
+            (a.b + b.b + c.b + d.b) * 0.25f, (a.a + b.a + c.a + d.a) * 0.25f};
+}
+
 TextureImage half_size_2d(const TextureImage& src) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
     std::vector<Rgba> out;
     out.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    // The expanded texels re-enter the conversion: Table 3.15 picks L = R, I = R, A = A again.
+    const TexelConverter convert(src.format());
     for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            const int i0 = std::min(2 * i, src.width() - 1),
-                      i1 = std::min(2 * i + 1, src.width() - 1);
-            const int j0 = std::min(2 * j, src.height() - 1);
-            const int j1 = std::min(2 * j + 1, src.height() - 1);
-            const Rgba a = src.texel_unchecked(i0, j0), b = src.texel_unchecked(i1, j0);
-            const Rgba c = src.texel_unchecked(i0, j1), d = src.texel_unchecked(i1, j1);
-            out.push_back({(a.r + b.r + c.r + d.r) * 0.25f, (a.g + b.g + c.g + d.g) * 0.25f,
-                           (a.b + b.b + c.b + d.b) * 0.25f, (a.a + b.a + c.a + d.a) * 0.25f});
-        }
-    // The expanded texels re-enter convert_to_texel: Table 3.15 picks L = R, I = R, A = A again.
-    return TextureImage(w, h, src.format(), out);
+        for (int i = 0; i < w; ++i) out.push_back(convert(box_2x2(src, i, j)));
+    return TextureImage::from_stored(0, w, h, 1, src.format(), std::move(out));
 }
 
 // A 3D level of depth > 1: the 2x2x2 box of spec 3.8.8's 3D reduction (images 2k and 2k + 1).
@@ -328,6 +393,43 @@ void Texture::generate_mipmaps() {
                 throw std::logic_error("Texture::generate_mipmaps: face " + std::to_string(f) +
                                        " has no level_base image");
             lv[static_cast<std::size_t>(k)] = half_size(lv[static_cast<std::size_t>(k - 1)], dims);
+            generated_[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)] = true;
+        }
+    }
+    update();
+}
+
+void Texture::generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1) {
+    const int b = params_.base_level;
+    const TextureImage& base = image(b, face);
+    if (base.empty() || base.border() != 0 || target_ == TextureTarget::Texture3D)
+        return generate_mipmaps();
+    const int p = std::min(floor_log2(std::max(base.width(), base.height())) + b, kMaxLevels - 1);
+    auto& lv = levels(face);
+    auto& generated = generated_[static_cast<std::size_t>(face)];
+    x0 = std::clamp(x0, 0, base.width()), x1 = std::clamp(x1, x0, base.width());
+    y0 = std::clamp(y0, 0, base.height()), y1 = std::clamp(y1, y0, base.height());
+    std::vector<Rgba> row;
+    for (int k = b + 1; k <= p && x1 > x0 && y1 > y0; ++k) {
+        const TextureImage& src = lv[static_cast<std::size_t>(k - 1)];
+        TextureImage& dst = lv[static_cast<std::size_t>(k)];
+        const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
+        if (!generated[static_cast<std::size_t>(k)] || dst.width() != w || dst.height() != h ||
+            dst.depth() != 1 || !(dst.format() == src.format()) || dst.border() != 0) {
+            dst = half_size_2d(src); // not ours to patch: the whole level, then all below it
+            generated[static_cast<std::size_t>(k)] = true;
+            x0 = 0, y0 = 0, x1 = w, y1 = h;
+            continue;
+        }
+        // Texel i of this level reads texels 2i and 2i + 1 of the one above (clamped).
+        x0 = std::min(x0 / 2, w - 1), x1 = std::min((x1 - 1) / 2, w - 1) + 1;
+        y0 = std::min(y0 / 2, h - 1), y1 = std::min((y1 - 1) / 2, h - 1) + 1;
+        const TexelConverter convert(src.format());
+        row.resize(static_cast<std::size_t>(x1 - x0));
+        for (int j = y0; j < y1; ++j) {
+            for (int i = x0; i < x1; ++i)
+                row[static_cast<std::size_t>(i - x0)] = convert(box_2x2(src, i, j));
+            dst.replace_stored(x0, j, 0, x1 - x0, 1, 1, row);
         }
     }
     update();

@@ -137,6 +137,10 @@ Rgba convert_to_texel(TextureFormat f, Rgba color) {
         throw std::invalid_argument("convert_to_texel: invalid texture format (base " +
                                     std::to_string(static_cast<int>(f.base)) + ", precision " +
                                     std::to_string(static_cast<int>(f.precision)) + ")");
+    return convert_valid_texel(f, color);
+}
+
+Rgba convert_valid_texel(TextureFormat f, Rgba color) {
     // Table 3.15: which components of the RGBA colour the base format keeps.
     Rgba kept = color;
     switch (f.base) {

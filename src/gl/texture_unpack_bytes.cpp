@@ -1,0 +1,107 @@
+// The UNSIGNED_BYTE upload fast path (texture_unpack_bytes.hpp).
+#include "gl/texture_unpack_bytes.hpp"
+
+#include "gl/pixel_transfer.hpp"
+#include "gl/pixel_types.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace candela::gl {
+
+namespace {
+
+/// Where RGBA channel c of an unpacked group comes from (spec 3.6.4's conversion to RGBA):
+/// component k of the group (k >= 0), or the constant 0 (-1) or 1 (-2).
+std::array<int, 4> rgba_sources(GLenum format) {
+    switch (format) {
+    case GL_RED:
+        return {0, -1, -1, -2};
+    case GL_GREEN:
+        return {-1, 0, -1, -2};
+    case GL_BLUE:
+        return {-1, -1, 0, -2};
+    case GL_ALPHA:
+        return {-1, -1, -1, 0};
+    case GL_LUMINANCE:
+        return {0, 0, 0, -2};
+    case GL_LUMINANCE_ALPHA:
+        return {0, 0, 0, 1};
+    case GL_RGB:
+        return {0, 1, 2, -2};
+    case GL_BGR:
+        return {2, 1, 0, -2};
+    case GL_BGRA:
+        return {2, 1, 0, 3};
+    default: // GL_RGBA
+        return {0, 1, 2, 3};
+    }
+}
+
+bool plain_byte_format(GLenum format) {
+    switch (format) {
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA:
+    case GL_RGB:
+    case GL_BGR:
+    case GL_RGBA:
+    case GL_BGRA:
+        return true;
+    default:
+        return false;
+    }
+}
+
+} // namespace
+
+bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
+                      const PixelTransfer& transfer) {
+    if (!pixels) return format != GL_DEPTH_COMPONENT; // black, before any transfer
+    return type == GL_UNSIGNED_BYTE && plain_byte_format(format) &&
+           color_transfer_is_identity(transfer);
+}
+
+void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
+                              const void* pixels, const TexelConverter& convert,
+                              std::span<Rgba> out) {
+    if (!pixels) { // the reference unpacks transparent black
+        std::fill(out.begin(), out.end(), convert(Rgba{0, 0, 0, 0}));
+        return;
+    }
+    // Per stored channel: the byte of the group it is read from, or its constant value.
+    const std::array<int, 4> rgba = rgba_sources(format);
+    std::array<int, 4> byte{};
+    std::array<float, 4> constant{};
+    for (int t = 0; t < 4; ++t) {
+        const int c = convert.source_channel(t);
+        const int k = c < 0 ? -1 : rgba[static_cast<std::size_t>(c)];
+        byte[static_cast<std::size_t>(t)] = k;
+        // A constant channel reads any code; a constant source channel is code 0 or 255.
+        constant[static_cast<std::size_t>(t)] = convert.from_unorm8(t, k == -2 ? 255 : 0);
+    }
+    const auto group = static_cast<std::size_t>(color_format_components(format));
+    const std::size_t stride = modes.row_stride(width, group, 1);
+    const auto* base =
+        static_cast<const std::uint8_t*>(pixels) + modes.start_offset(width, group, 1);
+    Rgba* dst = out.data();
+    for (int j = 0; j < height; ++j) {
+        const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
+        for (int i = 0; i < width; ++i, p += group, ++dst) {
+            float v[4];
+            for (int t = 0; t < 4; ++t) {
+                const int k = byte[static_cast<std::size_t>(t)];
+                v[t] =
+                    k >= 0 ? convert.from_unorm8(t, p[k]) : constant[static_cast<std::size_t>(t)];
+            }
+            *dst = Rgba{v[0], v[1], v[2], v[3]};
+        }
+    }
+}
+
+} // namespace candela::gl

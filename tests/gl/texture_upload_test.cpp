@@ -1,0 +1,134 @@
+// The UNSIGNED_BYTE upload fast path (gl/texture_unpack_bytes.hpp) against the reference
+// (unpack_texture_image, then convert_to_texel), bit for bit, on random images, client formats,
+// internal formats and unpack modes; and glTexSubImage with GENERATE_MIPMAP and a re-specified
+// image of the same shape against building the texture from scratch.
+#include "gl/texture_unpack.hpp"
+#include "gl/texture_unpack_bytes.hpp"
+#include "gl_fixture.hpp"
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace candela::test {
+namespace {
+
+const GLenum kByteFormats[] = {
+    GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+    GL_RGB, GL_BGR,   GL_RGBA, GL_BGRA};
+
+std::vector<TextureFormat> colour_formats() {
+    std::vector<TextureFormat> out;
+    for (int b = 0; b < 6; ++b)
+        for (int p = 0; p <= static_cast<int>(TexelPrecision::Float32); ++p) {
+            const TextureFormat f{static_cast<BaseFormat>(b), static_cast<TexelPrecision>(p)};
+            if (is_valid(f)) out.push_back(f);
+        }
+    return out;
+}
+
+TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
+    std::mt19937 rng(3);
+    const std::vector<TextureFormat> formats = colour_formats();
+    const gl::PixelTransfer identity;
+    const gl::PixelMaps maps;
+    int taken = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        const GLenum format = kByteFormats[rng() % std::size(kByteFormats)];
+        const TextureFormat tf = formats[rng() % formats.size()];
+        const int w = std::uniform_int_distribution<int>(1, 23)(rng);
+        const int h = std::uniform_int_distribution<int>(1, 9)(rng);
+        gl::PixelStoreModes modes;
+        modes.alignment = 1 << std::uniform_int_distribution<int>(0, 3)(rng);
+        if (rng() % 2) modes.row_length = w + static_cast<int>(rng() % 5);
+        modes.skip_pixels = static_cast<int>(rng() % 3);
+        modes.skip_rows = static_cast<int>(rng() % 3);
+        std::vector<std::uint8_t> bytes(4096);
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+        const bool null_image = trial % 40 == 0;
+        const void* pixels = null_image ? nullptr : bytes.data();
+        ASSERT_TRUE(gl::takes_bytes_path(format, GL_UNSIGNED_BYTE, pixels, identity));
+        std::vector<Rgba> reference;
+        gl::unpack_texture_image(modes, identity, maps, w, h, format, GL_UNSIGNED_BYTE, pixels,
+                                 reference);
+        for (Rgba& c : reference) c = convert_to_texel(tf, c);
+        std::vector<Rgba> fast(reference.size(), Rgba{-7, -7, -7, -7});
+        gl::stored_texels_from_bytes(modes, w, h, format, pixels, TexelConverter(tf), fast);
+        ASSERT_EQ(std::memcmp(fast.data(), reference.data(), fast.size() * sizeof(Rgba)), 0)
+            << "trial " << trial << " format 0x" << std::hex << format << " into "
+            << texture_format_name(tf);
+        ++taken;
+    }
+    EXPECT_EQ(taken, 600);
+}
+
+TEST(TextureUploadBytes, TransferTypesAndDepthTakeTheReferencePath) {
+    gl::PixelTransfer scaled;
+    scaled.scale[1] = 0.5f;
+    const std::uint8_t byte = 0;
+    EXPECT_FALSE(gl::takes_bytes_path(GL_RGBA, GL_UNSIGNED_BYTE, &byte, scaled));
+    EXPECT_TRUE(gl::takes_bytes_path(GL_RGBA, GL_UNSIGNED_BYTE, nullptr, scaled)); // black
+    EXPECT_FALSE(gl::takes_bytes_path(GL_RGBA, GL_FLOAT, &byte, gl::PixelTransfer{}));
+    EXPECT_FALSE(gl::takes_bytes_path(GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &byte, {}));
+    EXPECT_FALSE(gl::takes_bytes_path(GL_DEPTH_COMPONENT, GL_UNSIGNED_BYTE, nullptr, {}));
+}
+
+/// Level `level` of the bound 2D texture as RGBA bytes.
+std::vector<std::uint8_t> level_bytes(int level, int w, int h) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(w * h * 4));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    return out;
+}
+
+class TextureUpload : public GlTest {};
+
+TEST_F(TextureUpload, SubImageWithGenerateMipmapMatchesAFreshTexture) {
+    const int w = 37, h = 20; // odd sizes: the boxes drop a row and a column
+    std::mt19937 rng(8);
+    std::vector<std::uint8_t> image(static_cast<std::size_t>(w * h * 4)), patch(9 * 5 * 3);
+    for (auto& b : image) b = static_cast<std::uint8_t>(rng());
+    for (auto& b : patch) b = static_cast<std::uint8_t>(rng());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    GLuint names[2];
+    glGenTextures(2, names);
+    glBindTexture(GL_TEXTURE_2D, names[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 21, 13, 9, 5, GL_RGB, GL_UNSIGNED_BYTE, patch.data());
+    // The same image assembled on the client, uploaded whole.
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 9; ++i) {
+            for (int c = 0; c < 3; ++c)
+                image[static_cast<std::size_t>(((13 + j) * w + 21 + i) * 4 + c)] =
+                    patch[static_cast<std::size_t>((j * 9 + i) * 3 + c)];
+            image[static_cast<std::size_t>(((13 + j) * w + 21 + i) * 4 + 3)] = 255;
+        }
+    glBindTexture(GL_TEXTURE_2D, names[1]);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    for (int level = 0, lw = w, lh = h; level < 6;
+         ++level, lw = std::max(1, lw / 2), lh = std::max(1, lh / 2)) {
+        glBindTexture(GL_TEXTURE_2D, names[1]);
+        const auto want = level_bytes(level, lw, lh);
+        glBindTexture(GL_TEXTURE_2D, names[0]);
+        EXPECT_EQ(level_bytes(level, lw, lh), want) << "level " << level;
+    }
+}
+
+TEST_F(TextureUpload, TheSameShapeAgainReplacesTheTexelsAndTheInternalFormat) {
+    std::vector<std::uint8_t> first(4 * 4 * 4, 10), second(4 * 4 * 4, 200);
+    glBindTexture(GL_TEXTURE_2D, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, first.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, second.data());
+    EXPECT_EQ(level_bytes(0, 4, 4), second);
+    GLint ifmt = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &ifmt);
+    EXPECT_EQ(ifmt, GL_RGBA8);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(level_bytes(0, 4, 4), std::vector<std::uint8_t>(4 * 4 * 4, 0)); // black again
+}
+
+} // namespace
+} // namespace candela::test
