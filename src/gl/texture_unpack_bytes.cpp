@@ -40,30 +40,12 @@ std::array<int, 4> rgba_sources(GLenum format) {
     }
 }
 
-bool plain_byte_format(GLenum format) {
-    switch (format) {
-    case GL_RED:
-    case GL_GREEN:
-    case GL_BLUE:
-    case GL_ALPHA:
-    case GL_LUMINANCE:
-    case GL_LUMINANCE_ALPHA:
-    case GL_RGB:
-    case GL_BGR:
-    case GL_RGBA:
-    case GL_BGRA:
-        return true;
-    default:
-        return false;
-    }
-}
-
 } // namespace
 
 bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
                       const PixelTransfer& transfer) {
     if (!pixels) return format != GL_DEPTH_COMPONENT; // black, before any transfer
-    return type == GL_UNSIGNED_BYTE && plain_byte_format(format) &&
+    return type == GL_UNSIGNED_BYTE && color_format_components(format) > 0 &&
            color_transfer_is_identity(transfer);
 }
 
