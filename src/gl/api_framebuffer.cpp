@@ -5,6 +5,7 @@
 #include "gl/pixel_pack.hpp"
 #include "gl/pixel_store.hpp"
 #include "gl/pixel_transfer.hpp"
+#include "gl/read_pixels_bytes.hpp"
 
 #include <GL/gl.h>
 
@@ -201,6 +202,8 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum form
                                                           : nullptr};
     if (!fb || !pixels || w == 0 || h == 0) return;
     const PackDestination dst(ctx->pack, w, *layout, type, pixels);
+    if (takes_rgba8_bytes_path(*fb, *layout, type, transfer))
+        return read_rgba8_bytes(*fb, x, y, w, h, *layout, dst);
     const bool bitmap = type == GL_BITMAP;
     const std::size_t size = pack_type_size(type);
     const bool swap = ctx->pack.swap_bytes && size > 1;
