@@ -18,13 +18,17 @@
 #include <iterator>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace candela::test {
 namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test process: ctest runs the tests of this file in parallel processes, and
+// patch_scene rewrites its file, which another process could read half written.
 fs::path out_dir() {
-    auto d = fs::temp_directory_path() / "candela-cli-options-test";
+    auto d = fs::temp_directory_path() / ("candela-cli-options-test-" + std::to_string(getpid()));
     fs::create_directories(d);
     return d;
 }
