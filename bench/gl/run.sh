@@ -3,7 +3,9 @@
 # llvmpipe and softpipe, in one run on this machine, and prints a Markdown table (ms per frame;
 # lower is better). Candela and llvmpipe run at 1 and at 2 threads (CANDELA_THREADS,
 # LP_NUM_THREADS); softpipe has one.
-#   bench/gl/run.sh [BUILD_DIR] [--size N] [--seconds S]
+#   bench/gl/run.sh [BUILD_DIR] [--size N] [--seconds S] [WORKLOAD ...]
+# The last two columns are Candela's time over llvmpipe's at the same thread count (lower is
+# better; the issues' targets are 0.5), with their geometric mean over the workloads run.
 set -euo pipefail
 build=${1:-build/release}
 shift || true
@@ -13,6 +15,14 @@ if [[ ! -x "$dir/gl_workloads_candela" || ! -x "$dir/gl_workloads_mesa" ]]; then
   exit 1
 fi
 args=("$@")
+# Workload names among the arguments (not options or their values) select the table's rows.
+only=""
+for ((i = 0; i < ${#args[@]}; i++)); do
+  case ${args[i]} in
+  --size | --seconds) i=$((i + 1)) ;;
+  *) only+="${only:+|}${args[i]}" ;;
+  esac
+done
 declare -A ms
 run() { # label, then env assignments and the program
   local label=$1
@@ -30,11 +40,27 @@ run "softpipe" GALLIUM_DRIVER=softpipe "$dir/gl_workloads_mesa"
 labels=("Candela 1t" "Candela 2t" "llvmpipe 1t" "llvmpipe 2t" "softpipe")
 printf '| workload (ms/frame) |'
 for l in "${labels[@]}"; do printf ' %s |' "$l"; done
-printf '\n|---|'
+printf ' Candela/llvmpipe 1t | Candela/llvmpipe 2t |\n|---|'
 for _ in "${labels[@]}"; do printf -- '---:|'; done
-printf '\n'
-"$dir/gl_workloads_candela" --list | while read -r name _; do
+printf -- '---:|---:|\n'
+# The ratios (lower is better; 0.5 is twice as fast as llvmpipe) and their geometric means.
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a > 0 && b > 0) printf "%.2f", a / b; else printf "n/a" }'; }
+log_sum1=0 log_sum2=0 count=0
+while read -r name _; do
   printf '| %s |' "$name"
   for l in "${labels[@]}"; do printf ' %s |' "${ms["$l,$name"]:-n/a}"; done
-  printf '\n'
-done
+  r1=$(ratio "${ms["Candela 1t,$name"]:-0}" "${ms["llvmpipe 1t,$name"]:-0}")
+  r2=$(ratio "${ms["Candela 2t,$name"]:-0}" "${ms["llvmpipe 2t,$name"]:-0}")
+  printf ' %s | %s |\n' "$r1" "$r2"
+  if [[ $r1 != n/a && $r2 != n/a ]]; then
+    log_sum1=$(awk -v s="$log_sum1" -v r="$r1" 'BEGIN { print s + log(r) }')
+    log_sum2=$(awk -v s="$log_sum2" -v r="$r2" 'BEGIN { print s + log(r) }')
+    count=$((count + 1))
+  fi
+done < <("$dir/gl_workloads_candela" --list | grep -E "^(${only:-.*}) ")
+if ((count > 0)); then
+  printf '| geometric mean |'
+  for _ in "${labels[@]}"; do printf ' |'; done
+  awk -v a="$log_sum1" -v b="$log_sum2" -v n="$count" \
+    'BEGIN { printf " %.2f | %.2f |\n", exp(a / n), exp(b / n) }'
+fi
