@@ -42,6 +42,7 @@ struct Renderer::Impl {
     // ARB_occlusion_query: the running count, and one slot per tile for the draw being drawn.
     std::uint64_t samples_passed = 0;
     std::vector<std::uint64_t> tile_samples;
+    std::vector<std::size_t> busy_tiles; // the tiles of one run that have work
 };
 
 Renderer::Renderer(RendererOptions options) {
@@ -209,13 +210,18 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
         const std::size_t per_run =
             impl_->on_tile_row ? static_cast<std::size_t>(bins.tiles_x()) : bins.tile_count();
         tile_samples.assign(bins.tile_count(), 0);
+        std::vector<std::size_t>& busy = impl_->busy_tiles;
         for (std::size_t first = 0; first < bins.tile_count(); first += per_run) {
-            impl_->pool.run(per_run, [&](std::size_t run_index, int) {
-                const std::size_t tile = first + run_index;
+            // Only tiles with work are handed out: a draw that touches one tile (most small
+            // draws) runs on the calling thread without waking the others.
+            busy.clear();
+            for (std::size_t t = first; t < std::min(first + per_run, bins.tile_count()); ++t)
+                if (!bins.bin(t).empty() && !clip_rect(bins.rect(t), ctx.bounds).empty())
+                    busy.push_back(t);
+            impl_->pool.run(busy.size(), [&](std::size_t run_index, int) {
+                const std::size_t tile = busy[run_index];
                 const auto& bin = bins.bin(tile);
-                if (bin.empty()) return;
                 const pipeline::PixelRect rect = clip_rect(bins.rect(tile), ctx.bounds);
-                if (rect.empty()) return;
                 FragmentQuad q;
                 for (const std::uint32_t e : bin) {
                     const std::size_t i = e & 0x3FFFFFFFu;
