@@ -2,6 +2,8 @@
 
 #include "gl/context.hpp"
 
+#include <cstring>
+
 namespace candela::gl {
 namespace {
 
@@ -14,6 +16,21 @@ void push4(std::vector<float>& v, Vec4 a) {
 
 } // namespace
 
+void ImmediateAttribute::start_varying(std::size_t vertex, Vec4 v) {
+    // The first vertex that differs: every vertex before it had the first value.
+    values_.reserve(2 * (vertex + 1) * static_cast<std::size_t>(components_));
+    for (std::size_t i = 0; i < vertex; ++i) append(first_);
+    varies_ = true;
+    append(v);
+}
+
+AttributeArray ImmediateAttribute::stream() const {
+    if (varies_) return AttributeArray::array(values_.data(), components_);
+    Vec4 c{0, 0, 0, 1};
+    std::memcpy(&c, &first_, sizeof(float) * static_cast<std::size_t>(components_));
+    return AttributeArray::value(c);
+}
+
 void Immediate::begin(PrimitiveType mode) {
     active_ = true;
     mode_ = mode;
@@ -25,13 +42,14 @@ void Immediate::begin(PrimitiveType mode) {
 }
 
 void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
+    const std::size_t n = size();
     push4(position_, p);
-    push4(color_, c.color);
-    push4(secondary_, c.secondary_color);
-    push4(normal_, Vec4{c.normal.x, c.normal.y, c.normal.z, 0});
-    fog_.push_back(c.fog_coord);
-    index_.push_back(c.index);
-    for (std::size_t u = 0; u < tex_.size(); ++u) push4(tex_[u], c.tex_coord[u]);
+    color_.add(n, c.color);
+    secondary_.add(n, c.secondary_color);
+    normal_.add(n, Vec4{c.normal.x, c.normal.y, c.normal.z, 0});
+    fog_.add(n, Vec4{c.fog_coord, 0, 0, 1});
+    index_.add(n, Vec4{c.index, 0, 0, 1});
+    for (std::size_t u = 0; u < tex_.size(); ++u) tex_[u].add(n, c.tex_coord[u]);
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
 }
 
@@ -59,13 +77,12 @@ VertexStream Immediate::end() {
     VertexStream s;
     s.vertex_count = size();
     s.position = AttributeArray::array(position_.data(), 4);
-    s.color = AttributeArray::array(color_.data(), 4);
-    s.secondary_color = AttributeArray::array(secondary_.data(), 4);
-    s.normal = AttributeArray::array(normal_.data(), 4);
-    s.fog_coord = AttributeArray::array(fog_.data(), 1);
-    s.color_index = AttributeArray::array(index_.data(), 1);
-    for (std::size_t u = 0; u < tex_.size(); ++u)
-        s.tex_coord[u] = AttributeArray::array(tex_[u].data(), 4);
+    s.color = color_.stream();
+    s.secondary_color = secondary_.stream();
+    s.normal = normal_.stream();
+    s.fog_coord = fog_.stream();
+    s.color_index = index_.stream();
+    for (std::size_t u = 0; u < tex_.size(); ++u) s.tex_coord[u] = tex_[u].stream();
     s.edge_flags = edge_flags_.data();
     s.lighting_segments = segments_;
     return s;

@@ -8,6 +8,7 @@
 #include "candela/vertex_stream.hpp"
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -15,6 +16,48 @@
 namespace candela::gl {
 
 struct CurrentAttributes;
+
+/// One attribute of the vertices between Begin and End: held as one constant while every
+/// vertex brings the same value (bit for bit), and as one value a vertex from the first vertex
+/// that differs. Most programs change two or three of the thirteen per vertex.
+class ImmediateAttribute {
+  public:
+    explicit ImmediateAttribute(int components = 4) : components_(components) {}
+    void clear() {
+        values_.clear();
+        varies_ = false;
+    }
+    /// The value of vertex `vertex` (vertices 0 .. vertex - 1 were added before).
+    void add(std::size_t vertex, Vec4 v) {
+        if (varies_) return append(v);
+        if (vertex == 0) {
+            first_ = v;
+            return;
+        }
+        if (!same_as_first(v)) start_varying(vertex, v);
+    }
+    /// The stream's view: an array while the values vary, else the constant.
+    AttributeArray stream() const;
+
+  private:
+    bool same_as_first(Vec4 v) const { // bit for bit: -0 and NaN payloads count
+        const float a[4] = {v.x, v.y, v.z, v.w}, b[4] = {first_.x, first_.y, first_.z, first_.w};
+        bool same = true;
+        for (int k = 0; k < components_; ++k)
+            same &= std::bit_cast<std::uint32_t>(a[k]) == std::bit_cast<std::uint32_t>(b[k]);
+        return same;
+    }
+    void append(Vec4 v) {
+        const float a[4] = {v.x, v.y, v.z, v.w};
+        values_.insert(values_.end(), a, a + components_);
+    }
+    void start_varying(std::size_t vertex, Vec4 v);
+
+    int components_;
+    bool varies_ = false;
+    Vec4 first_;
+    std::vector<float> values_;
+};
 
 class Immediate {
   public:
@@ -35,8 +78,9 @@ class Immediate {
   private:
     bool active_ = false;
     PrimitiveType mode_ = PrimitiveType::Points;
-    std::vector<float> position_, color_, secondary_, normal_, fog_, index_;
-    std::array<std::vector<float>, kMaxTextureUnits> tex_;
+    std::vector<float> position_;
+    ImmediateAttribute color_{4}, secondary_{4}, normal_{4}, fog_{1}, index_{1};
+    std::array<ImmediateAttribute, kMaxTextureUnits> tex_; // four components each
     std::vector<std::uint8_t> edge_flags_;
     // Per-vertex material: segments_[i].lighting is lighting_[i].get().
     std::vector<LightingSegment> segments_;

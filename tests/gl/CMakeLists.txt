@@ -4,6 +4,7 @@ candela_add_test(test_gl LABEL gl
           osmesa_in_place_test.cpp # render in place into the client buffer
           texture_upload_test.cpp # the UNSIGNED_BYTE upload path, GENERATE_MIPMAP regions
           read_pixels_bytes_test.cpp # the glReadPixels byte path
+          immediate_attribute_test.cpp # Begin/End attributes held as constants
           evaluators_test.cpp feedback_test.cpp
           pixels_test.cpp # pixel rectangles
           raster_ops_test.cpp client_attrib_copy_test.cpp extensions_test.cpp

@@ -1,0 +1,56 @@
+// ImmediateAttribute: the vertices of one Begin/End hold an attribute as a constant until a
+// vertex brings another value (bit for bit), then as one value a vertex, the earlier vertices
+// keeping the first value.
+#include "gl/immediate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace candela::gl {
+namespace {
+
+TEST(ImmediateAttribute, StaysAConstantWhileEveryVertexAgrees) {
+    ImmediateAttribute a(4);
+    for (std::size_t v = 0; v < 5; ++v) a.add(v, Vec4{0.25f, 0.5f, 0.75f, 1});
+    const AttributeArray s = a.stream();
+    EXPECT_EQ(s.data, nullptr);
+    EXPECT_EQ(s.constant.y, 0.5f);
+}
+
+TEST(ImmediateAttribute, TheFirstDifferentVertexTurnsItIntoAnArray) {
+    ImmediateAttribute a(4);
+    a.add(0, Vec4{1, 2, 3, 4});
+    a.add(1, Vec4{1, 2, 3, 4});
+    a.add(2, Vec4{5, 6, 7, 8});
+    a.add(3, Vec4{5, 6, 7, 8});
+    const AttributeArray s = a.stream();
+    ASSERT_NE(s.data, nullptr);
+    EXPECT_EQ(s.size, 4);
+    const float want[16] = {1, 2, 3, 4, 1, 2, 3, 4, 5, 6, 7, 8, 5, 6, 7, 8};
+    EXPECT_EQ(std::memcmp(s.data, want, sizeof want), 0);
+    a.clear(); // the next Begin starts as a constant again
+    a.add(0, Vec4{9, 9, 9, 9});
+    EXPECT_EQ(a.stream().data, nullptr);
+    EXPECT_EQ(a.stream().constant.x, 9.0f);
+}
+
+TEST(ImmediateAttribute, ComparesBitsAndOnlyItsOwnComponents) {
+    ImmediateAttribute zero(1);
+    zero.add(0, Vec4{0.0f, 0, 0, 1});
+    zero.add(1, Vec4{-0.0f, 0, 0, 1}); // -0 is another value
+    ASSERT_NE(zero.stream().data, nullptr);
+    EXPECT_TRUE(std::signbit(zero.stream().data[1]));
+    ImmediateAttribute nan(1);
+    const float q = std::numeric_limits<float>::quiet_NaN();
+    nan.add(0, Vec4{q, 0, 0, 1});
+    nan.add(1, Vec4{q, 5, 0, 1}); // y is not a component of a 1-component attribute
+    EXPECT_EQ(nan.stream().data, nullptr);
+    EXPECT_TRUE(std::isnan(nan.stream().constant.x));
+    EXPECT_EQ(nan.stream().constant.w, 1.0f);
+}
+
+} // namespace
+} // namespace candela::gl
