@@ -167,8 +167,10 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     VertexBuffer& vb = impl_->vertices;
     vb.reset(stream.vertex_count, layouts.vertex.count);
     const VertexTransforms transforms = make_vertex_transforms(state);
-    const VertexStageInput vin{state,      key,    layouts.vertex,
-                               transforms, stream, target.index_mode() ? target.index_bits() : 0};
+    const bool index_target = target.index_mode();
+    const VertexStageInput vin{state,       key,    layouts.vertex,
+                               transforms,  stream, index_target ? target.index_bits() : 0,
+                               index_target};
     constexpr std::size_t kJob = 16 * kVertexBatch;
     const std::size_t jobs = (stream.vertex_count + kJob - 1) / kJob;
     impl_->pool.run(jobs, [&](std::size_t j, int) {

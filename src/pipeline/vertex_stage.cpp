@@ -163,7 +163,7 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
         }
 
         // Colour index: lit with the index equation when lighting, else the vertex's index.
-        if (key.lighting) {
+        if (key.lighting && in.lit_index) {
             const LitBatchIn li{n,     eye.x, eye.y,   eye.z,   eye.w,   nrm.x,
                                 nrm.y, nrm.z, nullptr, nullptr, nullptr, nullptr};
             for (int face = 0; face < (key.two_sided ? 2 : 1); ++face)
@@ -171,6 +171,7 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
         } else {
             fetch(s.color_index, b, n, tmp);
             store(out.slot(L.index[0]) + b, tmp.x, n);
+            if (L.index[1] != L.index[0]) store(out.slot(L.index[1]) + b, tmp.x, n);
         }
         // Colour-index mode: every index, lit or not, is masked to the buffer's bits with its
         // fraction kept (2.14.6), before flat shading, clipping and interpolation.

@@ -27,6 +27,9 @@ struct VertexStageInput {
     const VertexStream& stream;
     /// Colour-index mode: the target's index bits, for the masking of 2.14.6 (0: RGBA mode).
     int index_bits = 0;
+    /// Whether lighting also computes the colour index (colour-index targets, feedback, the
+    /// raster position). An RGBA draw never reads the index, so it carries the vertex's own.
+    bool lit_index = true;
 };
 
 inline constexpr std::size_t kVertexBatch = 64;
