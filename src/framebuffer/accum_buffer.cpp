@@ -37,9 +37,13 @@ AccumBuffer::AccumBuffer(int width, int height) : width_(width), height_(height)
 }
 
 std::int16_t AccumBuffer::encode(float v) {
-    if (std::isnan(v)) return 0;
-    const double c = std::fmin(std::fmax(static_cast<double>(v), -1.0), 1.0) * kOne;
-    return static_cast<std::int16_t>(std::floor(c + 0.5));
+    if (!(v == v)) return 0; // NaN
+    // round(clamp(v, -1, 1) * 32767), ties up: the product and the + 0.5 are exact in double,
+    // and floor is the truncation stepped down for negative non-integers (no libm calls).
+    const double c = static_cast<double>(v < -1.0f ? -1.0f : v > 1.0f ? 1.0f : v) * kOne + 0.5;
+    auto t = static_cast<std::int32_t>(c);
+    if (static_cast<double>(t) > c) --t;
+    return static_cast<std::int16_t>(t);
 }
 
 std::size_t AccumBuffer::index(int x, int y) const {
@@ -61,12 +65,14 @@ void AccumBuffer::check_rect(PixelRect r, const char* what) const {
 
 template <class F>
 void AccumBuffer::for_each(PixelRect r, F f) {
+    // The rectangle is checked once by the caller: rows are walked without per-pixel checks.
     std::size_t k = 0;
-    for (int y = r.y; y < r.y + r.height; ++y)
-        for (int x = r.x; x < r.x + r.width; ++x, ++k) {
-            Cell& cell = values_[index(x, y)];
-            cell = encode_cell(f(decode_cell(cell), k));
-        }
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        Cell* row = values_.data() +
+                    static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                    static_cast<std::size_t>(r.x);
+        for (int x = 0; x < r.width; ++x, ++k) row[x] = encode_cell(f(decode_cell(row[x]), k));
+    }
 }
 
 void AccumBuffer::clear(Rgba color, PixelRect rect) {
@@ -120,11 +126,15 @@ std::vector<Rgba> AccumBuffer::return_colors(float value, PixelRect rect) const 
     check_rect(rect, "return_colors");
     std::vector<Rgba> out;
     out.reserve(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(rect.height));
-    for (int y = rect.y; y < rect.y + rect.height; ++y)
-        for (int x = rect.x; x < rect.x + rect.width; ++x) {
-            const Rgba a = value_at(x, y);
+    for (int y = rect.y; y < rect.y + rect.height; ++y) {
+        const Cell* row = values_.data() +
+                          static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                          static_cast<std::size_t>(rect.x);
+        for (int x = 0; x < rect.width; ++x) {
+            const Rgba a = decode_cell(row[x]);
             out.push_back(clamp01(Rgba{value * a.r, value * a.g, value * a.b, value * a.a}));
         }
+    }
     return out;
 }
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -32,6 +34,29 @@ TEST(AccumBuffer, RepresentationIsSymmetricSigned16) {
     EXPECT_EQ(AccumBuffer::decode(-32767), -1.0f);
     for (int c = -32767; c <= 32767; ++c)
         ASSERT_EQ(AccumBuffer::encode(AccumBuffer::decode(static_cast<std::int16_t>(c))), c);
+}
+
+// The spec's rule in double with libm, the reference encode() must equal on every input.
+std::int16_t encode_reference(float v) {
+    if (std::isnan(v)) return 0;
+    const double c = std::fmin(std::fmax(static_cast<double>(v), -1.0), 1.0) * 32767.0;
+    return static_cast<std::int16_t>(std::floor(c + 0.5));
+}
+
+TEST(AccumBuffer, EncodeIsTheRoundingRuleOnEveryKindOfFloat) {
+    std::uint32_t state = 1;
+    for (int n = 0; n < 4'000'000; ++n) {
+        state = state * 1664525u + 1013904223u;
+        // Half the inputs from all bit patterns (NaN, Inf, denormals, huge), half near [-1, 1]
+        // on the codes' half-way points, where the rounding is decided.
+        float v = std::bit_cast<float>(state);
+        if (n & 1)
+            v = (static_cast<float>(static_cast<int>(state >> 8) % 65536) - 32767.5f) / 32767.0f;
+        ASSERT_EQ(AccumBuffer::encode(v), encode_reference(v)) << v;
+    }
+    for (const float v : {-0.0f, 1.0f, -1.0f, 16383.5f / 32767.0f, -16383.5f / 32767.0f,
+                          std::nextafter(1.0f, 2.0f), -3e38f})
+        EXPECT_EQ(AccumBuffer::encode(v), encode_reference(v)) << v;
 }
 
 TEST(AccumBuffer, LoadAccumWithNegativeValueAndAsymmetricChannels) {
