@@ -9,6 +9,7 @@
 #include "gl/pixel_transfer.hpp"
 #include "gl/pixel_unpack.hpp"
 #include "gl/raster_feedback.hpp"
+#include "gl/texture_unpack_bytes.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -141,6 +142,10 @@ void draw_pixels(Context& ctx, const PixelStoreModes& modes, GLsizei w, GLsizei 
         colors.resize(n);
         for (std::size_t i = 0; i < n; ++i)
             colors[i] = clamp01(index_to_rgba(t, ctx.pixel_maps, idx[i]));
+        r.colors = colors.data();
+    } else if (takes_bytes_path(format, type, pixels, t)) { // k / 255 by table, in [0, 1]
+        colors.resize(n);
+        unpacked_colors_from_bytes(modes, w, h, format, pixels, colors);
         r.colors = colors.data();
     } else {
         unpack_image(modes, w, h, format, type, pixels, colors);

@@ -86,4 +86,11 @@ void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int heigh
     }
 }
 
+void unpacked_colors_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
+                                const void* pixels, std::span<Rgba> out) {
+    // RGBA32F stores every component as it comes (convert_to_texel is the identity there).
+    static const TexelConverter keep({BaseFormat::Rgba, TexelPrecision::Float32});
+    stored_texels_from_bytes(modes, width, height, format, pixels, keep, out);
+}
+
 } // namespace candela::gl

@@ -2,7 +2,8 @@
 // The upload fast path of glTexImage / glTexSubImage: client images of UNSIGNED_BYTE components
 // in the plain colour formats, with no colour transfer active, become stored texels by table
 // lookup (TexelConverter), in one pass, with exactly the values of the reference path
-// (unpack_texture_image, then convert_to_texel). tests/gl/texture_upload_test.cpp compares them.
+// (unpack_texture_image, then convert_to_texel). glDrawPixels unpacks such images the same way.
+// tests/gl/texture_upload_test.cpp compares them.
 
 #include "candela/texel_converter.hpp"
 #include "gl/pixel_state.hpp"
@@ -25,5 +26,10 @@ bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
 void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
                               const void* pixels, const TexelConverter& convert,
                               std::span<Rgba> out);
+
+/// The same image unpacked only (spec 3.6.4's colours before any conversion: what unpack_image
+/// gives), for glDrawPixels: the byte path with a converter that keeps every value (RGBA32F).
+void unpacked_colors_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
+                                const void* pixels, std::span<Rgba> out);
 
 } // namespace candela::gl

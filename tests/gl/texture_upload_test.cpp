@@ -2,6 +2,7 @@
 // (unpack_texture_image, then convert_to_texel), bit for bit, on random images, client formats,
 // internal formats and unpack modes; and glTexSubImage with GENERATE_MIPMAP and a re-specified
 // image of the same shape against building the texture from scratch.
+#include "gl/pixel_unpack.hpp"
 #include "gl/texture_unpack.hpp"
 #include "gl/texture_unpack_bytes.hpp"
 #include "gl_fixture.hpp"
@@ -60,6 +61,26 @@ TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
         ++taken;
     }
     EXPECT_EQ(taken, 600);
+}
+
+TEST(TextureUploadBytes, DrawPixelsColoursAreUnpackImagesColours) {
+    std::mt19937 rng(6);
+    for (int trial = 0; trial < 300; ++trial) {
+        const GLenum format = kByteFormats[rng() % std::size(kByteFormats)];
+        const int w = std::uniform_int_distribution<int>(1, 19)(rng);
+        const int h = std::uniform_int_distribution<int>(1, 7)(rng);
+        gl::PixelStoreModes modes;
+        modes.alignment = 1 << std::uniform_int_distribution<int>(0, 3)(rng);
+        modes.skip_pixels = static_cast<int>(rng() % 3);
+        std::vector<std::uint8_t> bytes(2048);
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+        std::vector<Rgba> reference;
+        gl::unpack_image(modes, w, h, format, GL_UNSIGNED_BYTE, bytes.data(), reference);
+        std::vector<Rgba> fast(reference.size());
+        gl::unpacked_colors_from_bytes(modes, w, h, format, bytes.data(), fast);
+        ASSERT_EQ(std::memcmp(fast.data(), reference.data(), fast.size() * sizeof(Rgba)), 0)
+            << "trial " << trial;
+    }
 }
 
 TEST(TextureUploadBytes, TransferTypesAndDepthTakeTheReferencePath) {
