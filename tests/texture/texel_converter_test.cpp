@@ -2,6 +2,7 @@
 // colours (NaN, -0, out of range included) and the 8-bit table on every code, for every valid
 // internal format; and Texture::generate_mipmaps over a changed region against generating the
 // whole chain again.
+#include "candela/fixed/unorm_runtime.hpp"
 #include "candela/texel_converter.hpp"
 
 #include <gtest/gtest.h>
@@ -59,6 +60,34 @@ TEST(TexelConverter, ConvertsAsConvertToTexelForEveryFormat) {
             ASSERT_TRUE(same_bits(convert(c), convert_to_texel(f, c)))
                 << texture_format_name(f) << " " << c.r << " " << c.g << " " << c.b << " " << c.a;
         }
+    }
+}
+
+// The fixed module's conversion rule, which the formats' quantization inlines.
+float through_unorm(float v, int bits) {
+    return unorm_to_float(unorm_from_float(v, bits), bits);
+}
+
+TEST(TexelConverter, QuantizesAsTheFixedModuleRule) {
+    std::mt19937 rng(2);
+    const TextureFormat rgba8{BaseFormat::Rgba, TexelPrecision::Bits8};
+    const TextureFormat rgba4{BaseFormat::Rgba, TexelPrecision::Bits4};
+    const TextureFormat rgb565{BaseFormat::Rgb, TexelPrecision::Bits565};
+    const TextureFormat rgb5a1{BaseFormat::Rgba, TexelPrecision::Bits5551};
+    const TextureFormat depth24{BaseFormat::Luminance, TexelPrecision::Depth24};
+    const TextureFormat depth16{BaseFormat::Luminance, TexelPrecision::Depth16};
+    for (int n = 0; n < 200000; ++n) {
+        const Rgba c{random_component(rng), random_component(rng), random_component(rng),
+                     random_component(rng)};
+        const auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+        const Rgba t8 = convert_to_texel(rgba8, c), t4 = convert_to_texel(rgba4, c);
+        ASSERT_TRUE(same(t8.r, through_unorm(c.r, 8)) && same(t8.a, through_unorm(c.a, 8)));
+        ASSERT_TRUE(same(t4.g, through_unorm(c.g, 4)));
+        const Rgba t565 = convert_to_texel(rgb565, c), t5551 = convert_to_texel(rgb5a1, c);
+        ASSERT_TRUE(same(t565.r, through_unorm(c.r, 5)) && same(t565.g, through_unorm(c.g, 6)));
+        ASSERT_TRUE(same(t5551.b, through_unorm(c.b, 5)) && same(t5551.a, through_unorm(c.a, 1)));
+        ASSERT_TRUE(same(convert_to_texel(depth24, c).r, through_unorm(c.r, 24)));
+        ASSERT_TRUE(same(convert_to_texel(depth16, c).r, through_unorm(c.r, 16)));
     }
 }
 

@@ -97,33 +97,47 @@ Rgba expand_base_format(BaseFormat base, Rgba c) {
 
 namespace {
 
-float unorm(float v, int bits) {
-    return unorm_to_float(unorm_from_float(v, bits), bits);
+// unorm_to_float(unorm_from_float(v, bits), bits) for a fixed bit count, with the same
+// arithmetic in the same order (the fixed module's rule, docs/numerics.md) but no run-time
+// checks of the bit count, so the mipmap and upload loops inline it.
+template <int Bits>
+float unorm(float v) {
+    static_assert(Bits >= 1 && Bits <= 24);
+    constexpr std::uint32_t max = (1u << Bits) - 1u;
+    std::uint32_t code = max;
+    if (!(v > 0.0f)) {
+        code = 0;
+    } else if (v < 1.0f) {
+        const double x = static_cast<double>(v) * static_cast<double>(max);
+        const auto k = static_cast<std::uint32_t>(x);
+        code = k + (x - k >= 0.5 ? 1u : 0u);
+    }
+    return static_cast<float>(code) / static_cast<float>(max);
 }
 
 // Quantize the four components as the precision stores them (.r also carries L and I).
 Rgba quantize(TexelPrecision p, Rgba c) {
     switch (p) {
     case TexelPrecision::Bits4:
-        return {unorm(c.r, 4), unorm(c.g, 4), unorm(c.b, 4), unorm(c.a, 4)};
+        return {unorm<4>(c.r), unorm<4>(c.g), unorm<4>(c.b), unorm<4>(c.a)};
     case TexelPrecision::Bits565:
-        return {unorm(c.r, 5), unorm(c.g, 6), unorm(c.b, 5), 1};
+        return {unorm<5>(c.r), unorm<6>(c.g), unorm<5>(c.b), 1};
     case TexelPrecision::Bits5551:
-        return {unorm(c.r, 5), unorm(c.g, 5), unorm(c.b, 5), unorm(c.a, 1)};
+        return {unorm<5>(c.r), unorm<5>(c.g), unorm<5>(c.b), unorm<1>(c.a)};
     case TexelPrecision::Bits8:
-        return {unorm(c.r, 8), unorm(c.g, 8), unorm(c.b, 8), unorm(c.a, 8)};
+        return {unorm<8>(c.r), unorm<8>(c.g), unorm<8>(c.b), unorm<8>(c.a)};
     case TexelPrecision::Srgb8:
         return {srgb8_decode(srgb8_encode(c.r)), srgb8_decode(srgb8_encode(c.g)),
-                srgb8_decode(srgb8_encode(c.b)), unorm(c.a, 8)};
+                srgb8_decode(srgb8_encode(c.b)), unorm<8>(c.a)};
     case TexelPrecision::Half16:
         return {round_to_half(c.r), round_to_half(c.g), round_to_half(c.b), round_to_half(c.a)};
     case TexelPrecision::Float32:
         return c;
     // ARB_depth_texture: depths are clamped to [0, 1] (NaN to 0) and kept at the format's bits.
     case TexelPrecision::Depth16:
-        return {unorm(c.r, 16), 0, 0, 1};
+        return {unorm<16>(c.r), 0, 0, 1};
     case TexelPrecision::Depth24:
-        return {unorm(c.r, 24), 0, 0, 1};
+        return {unorm<24>(c.r), 0, 0, 1};
     case TexelPrecision::Depth32:
         return {c.r >= 0.0f ? std::min(c.r, 1.0f) : 0.0f, 0, 0, 1};
     }
