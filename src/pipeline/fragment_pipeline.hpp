@@ -88,14 +88,26 @@ inline void color_sum(FragmentQuad& q, const DrawContext& ctx) {
 
 /// Round to nearest unorm8 (2.14.9). DITHER changes nothing at 8 bits (dither.hpp:
 /// kDitherBelowBits), so the fast path has no dithered variant.
+/// to_unorm8 without branches, so a quad's 16 channels convert as one vector loop: NaN and
+/// f <= 0 give 0, f >= 1 gives 255, and otherwise floor(f * 255 + 0.5) with the product and
+/// the sum exact in double, which is Unorm<8>::from_float's round-half-up
+/// (tests/pipeline/unorm8_round_test.cpp checks every float in [0, 1] and a sample of the rest).
+inline std::uint8_t unorm8_round(float f) {
+    const float c = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(static_cast<double>(c) * 255.0 + 0.5));
+}
+
 inline void write_color(const FragmentQuad& q, Framebuffer& fb) {
     static_assert(!dithers_channel(8), "the RGBA8 fast path assumes 8-bit channels round");
-    for (int l = 0; l < 4; ++l) {
-        if (!(q.mask & (1u << l))) continue;
-        const int x = q.x + (l & 1), y = q.y + (l >> 1);
-        fb.color_row(y)[x] = {to_unorm8(q.color[0][l]), to_unorm8(q.color[1][l]),
-                              to_unorm8(q.color[2][l]), to_unorm8(q.color[3][l])};
-    }
+    std::uint8_t code[4][4];
+    for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < 4; ++l) code[c][l] = unorm8_round(q.color[c][l]);
+    Rgba8* rows[2] = {nullptr, nullptr}; // a row of the quad outside the buffer has no lanes
+    if (q.mask & 0x3u) rows[0] = fb.color_row(q.y) + q.x;
+    if (q.mask & 0xCu) rows[1] = fb.color_row(q.y + 1) + q.x;
+    for (int l = 0; l < 4; ++l)
+        if (q.mask & (1u << l))
+            rows[l >> 1][l & 1] = {code[0][l], code[1][l], code[2][l], code[3][l]};
 }
 
 /// The fast path: no fragment operation beyond the depth test, into RGBA8 with a 24-bit (or no)
