@@ -35,7 +35,8 @@ set(CANDELA_GL_EXAMPLES
     shadow_map occlusion_query # GL 1.4/1.5: ARB_depth_texture + ARB_shadow, occlusion queries
     texture_3d # GL 1.2 3D textures
     # glMaterial between glBegin and glEnd (glfix)
-    material_in_strip polygon_line_stipple)
+    material_in_strip polygon_line_stipple
+    context_bits) # OSMesa context creation: the planes each request gets
 set_property(GLOBAL PROPERTY CANDELA_GL_EXAMPLES "${CANDELA_GL_EXAMPLES}")
 
 # Programs whose Candela flavour is not built yet (docs/status.md). color_index has one now;

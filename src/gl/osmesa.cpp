@@ -3,6 +3,7 @@
 // glFinish/glFlush (as Mesa's OSMesa does: the buffer is valid after glFinish), in the client's
 // pixel format and row order.
 #include "gl/context.hpp"
+#include "gl/osmesa_planes.hpp"
 
 #include <GL/osmesa.h>
 
@@ -142,19 +143,14 @@ void deliver(const osmesa_context& c, const Framebuffer& fb) {
 
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
     if (!valid_format(format)) return nullptr;
-    if (depth < 0 || stencil < 0 || accum < 0) return nullptr;
+    const auto planes = candela::gl::osmesa_planes(depth, stencil, accum);
+    if (!planes) return nullptr;
     OSMesaContext c = new (std::nothrow) osmesa_context;
     if (!c) return nullptr;
     c->format = format;
-    // At least the bits asked for, as Mesa grants them: 16 or 24-bit depth, 8-bit stencil, a
-    // 16-bit signed accumulation buffer.
-    if (depth > 24 || stencil > 8 || accum > 16) {
-        delete c;
-        return nullptr;
-    }
-    c->gl.depth_bits = depth == 0 ? 0 : depth <= 16 ? 16 : 24;
-    c->gl.stencil_bits = stencil > 0 ? 8 : 0;
-    c->gl.accum_bits = accum > 0 ? 16 : 0;
+    c->gl.depth_bits = planes->depth_bits;
+    c->gl.stencil_bits = planes->stencil_bits;
+    c->gl.accum_bits = planes->accum_bits;
     if (format == OSMESA_COLOR_INDEX) {
         // 8 index bits, as Mesa's OSMesa gave; no accumulation buffer, which holds RGBA only
         // (glAccum is INVALID_OPERATION in colour-index mode whatever was asked for).
@@ -171,7 +167,7 @@ OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
 extern "C" {
 
 OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext) {
-    return create(format, 16, 0, 0); // Mesa's defaults: 16-bit depth requested
+    return create(format, 24, 8, 0); // what Mesa 22's OSMesaCreateContext asks for
 }
 
 OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depth, GLint stencil,
@@ -181,7 +177,8 @@ OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depth, GLin
 
 OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
     GLenum format = OSMESA_RGBA;
-    GLint depth = 24, stencil = 8, accum = 0, major = 1, minor = 0, profile = OSMESA_COMPAT_PROFILE;
+    // Mesa 22's defaults: no depth, stencil or accumulation planes unless asked for.
+    GLint depth = 0, stencil = 0, accum = 0, major = 1, minor = 0, profile = OSMESA_COMPAT_PROFILE;
     for (const int* a = attribs; a && a[0] != 0; a += 2) {
         switch (a[0]) {
         case OSMESA_FORMAT:

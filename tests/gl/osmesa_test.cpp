@@ -156,7 +156,7 @@ TEST(OsMesa, AncillaryBuffersAsRequestedAndColorIndexRefused) {
     glGetIntegerv(GL_DEPTH_BITS, &depth);
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
-    EXPECT_EQ(depth, 16);
+    EXPECT_EQ(depth, 24); // with stencil, Mesa packs a 24-bit depth plane (osmesa_planes.hpp)
     EXPECT_EQ(stencil, 8);
     EXPECT_EQ(accum, 16);
     // Accumulation: LOAD 0.5 of a cleared colour, ADD -0.25, RETURN 2 -> 2 * (0.5 c - 0.25).
@@ -182,6 +182,51 @@ TEST(OsMesa, AncillaryBuffersAsRequestedAndColorIndexRefused) {
     EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
     OSMesaDestroyContext(n);
     // OSMESA_COLOR_INDEX contexts: tests/gl/color_index_test.cpp
+}
+
+/// The bits a context reports for a request, or -1 for all when it is refused.
+struct ReportedBits {
+    GLint depth = -1, stencil = -1, accum = -1;
+    bool operator==(const ReportedBits&) const = default;
+};
+
+ReportedBits reported_bits(OSMesaContext c) {
+    ReportedBits r;
+    if (!c) return r;
+    unsigned char buf[4 * 4 * 4];
+    EXPECT_TRUE(OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4));
+    glGetIntegerv(GL_DEPTH_BITS, &r.depth);
+    glGetIntegerv(GL_STENCIL_BITS, &r.stencil);
+    glGetIntegerv(GL_ACCUM_ALPHA_BITS, &r.accum);
+    OSMesaDestroyContext(c);
+    return r;
+}
+
+ReportedBits ext_bits(GLint depth, GLint stencil, GLint accum) {
+    return reported_bits(OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, nullptr));
+}
+
+// Values measured with Mesa 22.3 (llvmpipe); examples/context_bits compares the whole range
+// with Mesa as a differential test (mesa_diff_context_bits).
+TEST(OsMesa, ContextPlanesAsMesaGrantsThem) {
+    const ReportedBits refused;
+    EXPECT_EQ(ext_bits(32, 0, 0), (ReportedBits{24, 0, 0})); // no 32-bit depth: 24, as Mesa
+    EXPECT_EQ(ext_bits(33, 9, 17), (ReportedBits{24, 8, 16}));
+    EXPECT_EQ(ext_bits(INT32_MAX, INT32_MAX, INT32_MAX), (ReportedBits{24, 8, 16}));
+    EXPECT_EQ(ext_bits(23, 0, 0), (ReportedBits{16, 0, 0}));
+    EXPECT_EQ(ext_bits(15, 0, 0), (ReportedBits{0, 0, 0}));  // Mesa grants no depth below 16
+    EXPECT_EQ(ext_bits(1, 1, 1), (ReportedBits{24, 8, 16})); // stencil packs with depth 24
+    EXPECT_EQ(ext_bits(0, 1, 0), (ReportedBits{0, 8, 0}));
+    EXPECT_EQ(ext_bits(-1, 0, 0), refused);
+    EXPECT_EQ(ext_bits(0, -1, 0), refused);
+    EXPECT_EQ(ext_bits(0, 0, -1), refused);
+    EXPECT_EQ(reported_bits(OSMesaCreateContext(OSMESA_RGBA, nullptr)), (ReportedBits{24, 8, 0}));
+    const int none[] = {0};
+    EXPECT_EQ(reported_bits(OSMesaCreateContextAttribs(none, nullptr)), (ReportedBits{0, 0, 0}));
+    const int d32[] = {OSMESA_DEPTH_BITS, 32, OSMESA_ACCUM_BITS, 17, 0};
+    EXPECT_EQ(reported_bits(OSMesaCreateContextAttribs(d32, nullptr)), (ReportedBits{24, 0, 16}));
+    const int negative[] = {OSMESA_STENCIL_BITS, -1, 0};
+    EXPECT_EQ(reported_bits(OSMesaCreateContextAttribs(negative, nullptr)), refused);
 }
 
 using GlReadPixels = GlTest;
