@@ -36,7 +36,8 @@ set(CANDELA_GL_EXAMPLES
     texture_3d # GL 1.2 3D textures
     # glMaterial between glBegin and glEnd (glfix)
     material_in_strip polygon_line_stipple
-    context_bits) # OSMesa context creation: the planes each request gets
+    context_bits # OSMesa context creation: the planes each request gets
+    quad_cuts) # how quads, quad strips and evaluator meshes are cut into triangles
 set_property(GLOBAL PROPERTY CANDELA_GL_EXAMPLES "${CANDELA_GL_EXAMPLES}")
 
 # Programs whose Candela flavour is not built yet (docs/status.md). color_index has one now;

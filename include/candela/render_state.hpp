@@ -77,7 +77,9 @@ struct ScissorState {
 struct RasterState {
     ShadeModel shade_model = ShadeModel::Smooth;
     ProvokingVertex provoking_vertex = ProvokingVertex::Last;
-    bool quads_follow_provoking_vertex = true; // Mesa's value for this implementation constant
+    // An implementation constant: FALSE, as Mesa 22's llvmpipe reports (flat quads take their last
+    // vertex's colour, quad strips vertex 2i+4's, under both conventions).
+    bool quads_follow_provoking_vertex = false;
     FrontFace front_face = FrontFace::CCW;
     bool cull_enabled = false;
     CullFaceMode cull_face = CullFaceMode::Back;

@@ -59,6 +59,9 @@ struct VertexStream {
     bool edge_flag = true;
     /// Optional indices into the arrays; when non-empty they define the primitive order.
     std::span<const std::uint32_t> indices;
+    /// Cut GL_QUADS as those of an indexed draw even without indices: Mesa replays display
+    /// lists as indexed draws (pipeline/assembly.hpp, QuadCut).
+    bool quads_cut_as_indexed = false;
     /// Lighting changes inside the stream, sorted by first_vertex; the array vertices before
     /// the first segment (all of them when empty) use the state's lighting.
     std::span<const LightingSegment> lighting_segments;

@@ -284,16 +284,11 @@ void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
     switch (mode) {
     case GL_FILL: {
         // Spec 5.1: a QUAD_STRIP per row. How a quad splits into triangles is the
-        // implementation's; for filled, smooth-shaded quads a TRIANGLE_STRIP of the same vertices
-        // is that quad strip split along the diagonal Mesa uses here, so the images match Mesa's.
-        // Flat shading (each quad takes its own provoking vertex's colour) and polygon modes
-        // other than FILL (quad outlines, no diagonals) keep the quad strip.
-        const RasterState& r = ctx->state.raster;
-        const bool as_triangles = r.shade_model != ShadeModel::Flat &&
-                                  r.front_mode == PolygonMode::Fill &&
-                                  r.back_mode == PolygonMode::Fill;
+        // implementation's; Mesa draws a TRIANGLE_STRIP of the same vertices in every shade and
+        // polygon mode (measured: flat rows take two colours a quad, LINE mode shows the
+        // diagonals), and so does Candela, so the images match Mesa's.
         for (GLint j = j1; j < j2; ++j) {
-            begin(*ctx, as_triangles ? PrimitiveType::TriangleStrip : PrimitiveType::QuadStrip);
+            begin(*ctx, PrimitiveType::TriangleStrip);
             for (GLint i = i1; i <= i2; ++i) {
                 eval_point2(*ctx, i, j);
                 eval_point2(*ctx, i, j + 1);

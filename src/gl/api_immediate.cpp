@@ -19,6 +19,7 @@ void color(float r, float g, float b, float a) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { color(r, g, b, a); })) return;
     ctx->current.color = {r, g, b, a};
+    if (ctx->immediate.active()) ctx->immediate.color_given();
     if (ctx->lighting.color_material.enabled) ctx->apply_color_material();
 }
 
@@ -26,6 +27,7 @@ void secondary_color(float r, float g, float b) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { secondary_color(r, g, b); })) return;
     ctx->current.secondary_color = {r, g, b, 1};
+    if (ctx->immediate.active()) ctx->immediate.secondary_color_given();
 }
 
 void normal(float x, float y, float z) {

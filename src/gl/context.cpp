@@ -137,6 +137,12 @@ void Context::draw(PrimitiveType type, const VertexStream& stream) {
     if (!framebuffer_ || stream.draw_count() == 0) return;
     // Nothing may unwind through the C API: failures become GL errors.
     try {
+        if (lists.replaying() && !stream.quads_cut_as_indexed) {
+            VertexStream replayed = stream; // views only: cheap to copy
+            replayed.quads_cut_as_indexed = true;
+            renderer_.draw(render_state(), type, replayed, *framebuffer_);
+            return;
+        }
         renderer_.draw(render_state(), type, stream, *framebuffer_);
     } catch (const std::bad_alloc&) {
         record_error(GL_OUT_OF_MEMORY);

@@ -23,6 +23,8 @@ class DisplayLists {
     /// compiling, and not replaying a list.
     bool recording() const { return compiling_ != 0 && replay_depth_ == 0; }
     bool execute_while_compiling() const { return mode_ == GL_COMPILE_AND_EXECUTE; }
+    /// True while glCallList runs a list's commands (or a command runs unrecorded).
+    bool replaying() const { return replay_depth_ != 0; }
 
     void begin(GLuint name, GLenum mode) {
         compiling_ = name;

@@ -16,6 +16,7 @@ void push4(std::vector<float>& v, Vec4 a) {
 
 void Immediate::begin(PrimitiveType mode) {
     active_ = true;
+    color_given_ = secondary_given_ = false;
     mode_ = mode;
     // clear() keeps the capacity: steady-state immediate mode allocates nothing.
     position_.clear(), color_.clear(), secondary_.clear(), normal_.clear(), fog_.clear();
@@ -25,6 +26,12 @@ void Immediate::begin(PrimitiveType mode) {
 }
 
 void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
+    // Colours set another way than glColor (evaluated maps) vary too once they differ.
+    const auto differs = [&](const std::vector<float>& v, Vec4 a) {
+        return !v.empty() && (v[0] != a.x || v[1] != a.y || v[2] != a.z || v[3] != a.w);
+    };
+    color_given_ = color_given_ || differs(color_, c.color);
+    secondary_given_ = secondary_given_ || differs(secondary_, c.secondary_color);
     push4(position_, p);
     push4(color_, c.color);
     push4(secondary_, c.secondary_color);
@@ -59,8 +66,12 @@ VertexStream Immediate::end() {
     VertexStream s;
     s.vertex_count = size();
     s.position = AttributeArray::array(position_.data(), 4);
-    s.color = AttributeArray::array(color_.data(), 4);
-    s.secondary_color = AttributeArray::array(secondary_.data(), 4);
+    const auto first = [](const std::vector<float>& v) { return Vec4{v[0], v[1], v[2], v[3]}; };
+    const bool any = size() > 0;
+    s.color = color_given_ || !any ? AttributeArray::array(color_.data(), 4)
+                                   : AttributeArray::value(first(color_));
+    s.secondary_color = secondary_given_ || !any ? AttributeArray::array(secondary_.data(), 4)
+                                                 : AttributeArray::value(first(secondary_));
     s.normal = AttributeArray::array(normal_.data(), 4);
     s.fog_coord = AttributeArray::array(fog_.data(), 1);
     s.color_index = AttributeArray::array(index_.data(), 1);

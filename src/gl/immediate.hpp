@@ -29,11 +29,17 @@ class Immediate {
     /// vertices given so far keep `before`, the next ones are lit with `after`. Throws
     /// std::invalid_argument if a parameter set is invalid (the GL validates them first).
     void lighting_changed(const LightingParams& before, const LightingParams& after);
+    /// glColor / glSecondaryColor between Begin and End: the stream then carries that colour per
+    /// vertex (so it does when the vertices' colours differ); otherwise every vertex has the
+    /// current one and the stream says so with a constant (which is how Mesa tells whether flat
+    /// quads need its draw pipeline: pipeline/quad_cut.hpp).
+    void color_given() { color_given_ = true; }
+    void secondary_color_given() { secondary_given_ = true; }
     /// Ends the primitive; the stream views this object's buffers until the next begin().
     VertexStream end();
 
   private:
-    bool active_ = false;
+    bool active_ = false, color_given_ = false, secondary_given_ = false;
     PrimitiveType mode_ = PrimitiveType::Points;
     std::vector<float> position_, color_, secondary_, normal_, fog_, index_;
     std::array<std::vector<float>, kMaxTextureUnits> tex_;

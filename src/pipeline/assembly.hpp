@@ -3,7 +3,7 @@
 // decomposes the ten primitive types into points, line segments and triangles, each with its
 // provoking vertex, and for triangles the edge flags of their three edges (bit 0: v0->v1, bit 1:
 // v1->v2, bit 2: v2->v0) so that polygon mode LINE and POINT draw the original polygon outline:
-// quads split (v0,v1,v3), (v1,v2,v3) with the diagonal hidden, polygons as a fan from v0.
+// quads cut along one diagonal (QuadCut) with it hidden, polygons as a fan from v0.
 // Vertex numbers passed to the sink are array indices (after the optional index list).
 // Two more bits tell polygon mode LINE how the outline's edges continue the line stipple
 // (3.5.2: a polygon's boundary edges are connected segments; Mesa is the oracle for the order).
@@ -23,6 +23,13 @@ inline constexpr unsigned kEdgeContinuesRun = 8u;
 /// module does for the other primitives.
 inline constexpr unsigned kEdgesInPolygonOrder = 16u;
 
+/// Which diagonal GL_QUADS are cut along: the implementation's choice, made as Mesa 22's
+/// llvmpipe makes it (measured; docs/rasterization.md, "Quads"). Its draw module cuts
+/// (v0,v1,v3), (v1,v2,v3) in both conventions: indexed draws, display lists, and every draw while
+/// a polygon mode is not FILL. Its direct path for other draws cuts (v0,v1,v2), (v0,v2,v3) under
+/// the last-vertex convention and as the draw module under the first.
+enum class QuadCut { AlongV1V3, AlongV0V2UnderLast };
+
 struct AssemblyInput {
     PrimitiveType type;
     std::size_t count;              // vertices walked
@@ -30,7 +37,8 @@ struct AssemblyInput {
     const std::uint8_t* edge_flags; // per array vertex; null: `edge_flag` for all
     bool edge_flag = true;
     ProvokingVertex provoking = ProvokingVertex::Last;
-    bool quads_follow = true;
+    bool quads_follow = false;
+    QuadCut quad_cut = QuadCut::AlongV1V3;
 };
 
 /// Sink: point(v), line(a, b, provoking), triangle(a, b, c, provoking, edge_bits).
@@ -91,10 +99,7 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         for (std::size_t i = 0; i + 3 < n; i += 4) {
             const std::uint32_t q0 = V(i), q1 = V(i + 1), q2 = V(i + 2), q3 = V(i + 3);
             const std::uint32_t p = first && in.quads_follow ? q0 : q3;
-            // The split is implementation-defined; Mesa's draw module cuts along the diagonal
-            // that keeps the provoking vertex last (q1-q3) or first (q0-q2), and so do we, so
-            // smooth quads interpolate as Mesa's do.
-            if (first) {
+            if (in.quad_cut == QuadCut::AlongV0V2UnderLast && !first) {
                 sink.triangle(q0, q1, q2, p, F(q0) | F(q1) << 1);
                 sink.triangle(q0, q2, q3, p, F(q2) << 1 | F(q3) << 2 | kEdgeContinuesRun);
             } else {

@@ -7,6 +7,7 @@
 #include "fragment_program.hpp"
 #include "pixel_rect.hpp"
 #include "primitive_stage.hpp"
+#include "quad_cut.hpp"
 #include "routines.hpp"
 #include "thread_pool.hpp"
 #include "vertex_stage.hpp"
@@ -253,6 +254,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.edge_flag = stream.edge_flag;
     ain.provoking = state.raster.provoking_vertex;
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
+    if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb, layouts.vertex);
     assemble(ain, stage);
     flush();
 }

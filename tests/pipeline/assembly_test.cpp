@@ -137,6 +137,33 @@ TEST(Assembly, QuadsSplitLikeMesaWithTheDiagonalHidden) {
     EXPECT_EQ(r.prims[1].edges, 1u | 2u | kEdgeContinuesRun);
 }
 
+TEST(Assembly, QuadsOnMesasDirectPathAreCutAlongV0V2UnderTheLastConvention) {
+    for (int conv = 0; conv < 2; ++conv) {
+        AssemblyInput in{PrimitiveType::Quads,
+                         4,
+                         nullptr,
+                         nullptr,
+                         true,
+                         conv == 0 ? ProvokingVertex::Last : ProvokingVertex::First};
+        in.quad_cut = QuadCut::AlongV0V2UnderLast;
+        Recorder r;
+        assemble(in, r);
+        ASSERT_EQ(r.prims.size(), 2u);
+        // Mesa 22 (llvmpipe): quads do not follow the convention; flat quads take v3's colour.
+        EXPECT_EQ(r.prims[0].provoking, 3u);
+        EXPECT_EQ(r.prims[1].provoking, 3u);
+        if (conv == 0) {
+            EXPECT_EQ(r.prims[0].v, (std::vector<std::uint32_t>{0, 1, 2}));
+            EXPECT_EQ(r.prims[1].v, (std::vector<std::uint32_t>{0, 2, 3}));
+            EXPECT_EQ(r.prims[0].edges, 1u | 2u); // 0->1, 1->2; 2->0 is the diagonal
+            EXPECT_EQ(r.prims[1].edges, 2u | 4u | kEdgeContinuesRun); // 2->3, 3->0
+        } else {
+            EXPECT_EQ(r.prims[0].v, (std::vector<std::uint32_t>{0, 1, 3})); // as the pipeline
+            EXPECT_EQ(r.prims[1].v, (std::vector<std::uint32_t>{1, 2, 3}));
+        }
+    }
+}
+
 TEST(Assembly, PolygonFanShowsOnlyOutlineEdges) {
     const Recorder r = run(PrimitiveType::Polygon, 5, ProvokingVertex::First);
     ASSERT_EQ(r.prims.size(), 3u);
