@@ -214,8 +214,12 @@ class Texture {
     /// drop the last source row / column / image.
     /// Throws std::logic_error when the base level is empty.
     void generate_mipmaps();
+    /// The same for one face (GENERATE_MIPMAP as each cube face is loaded, as Mesa does; a
+    /// texture other than a cube map has only PositiveX). Throws when that face's base is empty.
+    void generate_mipmaps(CubeFace face);
 
   private:
+    void derive_levels(CubeFace face);
     std::vector<TextureImage>& levels(CubeFace face);
     void update();
 

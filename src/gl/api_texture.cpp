@@ -211,10 +211,10 @@ void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureIma
     obj.internal_format[static_cast<std::size_t>(it.face)][static_cast<std::size_t>(level)] =
         static_cast<GLenum>(ifmt);
     // An empty base image (a legal zero size, or a border with nothing inside) has no levels
-    // to derive.
+    // to derive. A cube map derives the face just loaded: the others may not be loaded yet.
     if (obj.generate_mipmap && level == obj.texture->params().base_level &&
-        !obj.texture->image(level).empty())
-        obj.texture->generate_mipmaps();
+        !obj.texture->image(level, it.face).empty())
+        obj.texture->generate_mipmaps(it.face);
 }
 
 /// Records a glTexImage/glTexSubImage into the list being compiled (packed pixels and pixel

@@ -20,6 +20,7 @@ candela_add_test(test_gl LABEL gl
           clamp_vertex_color_test.cpp # glfix: CLAMP_VERTEX_COLOR
           small_fixes_test.cpp # glfix: index feedback, CopyTex in lists, LINE-mode stipple
           compression_multisample_test.cpp # glfix: ARB_texture_compression, ARB_multisample
+          cube_map_mipmap_test.cpp # realprog: GENERATE_MIPMAP per cube face
   LIBS candela_gl)
 target_compile_definitions(test_gl PRIVATE CANDELA_PYTHON="${Python3_EXECUTABLE}"
                                            CANDELA_GL_LIBRARY="$<TARGET_FILE:candela-gl>")

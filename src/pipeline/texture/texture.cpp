@@ -311,26 +311,37 @@ TextureImage half_size(const TextureImage& src, int dims) {
 } // namespace
 
 void Texture::generate_mipmaps() {
+    if (image(params_.base_level).empty())
+        throw std::logic_error("Texture::generate_mipmaps: level_base " +
+                               std::to_string(params_.base_level) + " is empty");
+    for (int f = 0; f < face_count(); ++f) {
+        if (image(params_.base_level, static_cast<CubeFace>(f)).empty())
+            throw std::logic_error("Texture::generate_mipmaps: face " + std::to_string(f) +
+                                   " has no level_base image");
+        derive_levels(static_cast<CubeFace>(f));
+    }
+    update();
+}
+
+void Texture::generate_mipmaps(CubeFace face) {
+    if (image(params_.base_level, face).empty())
+        throw std::logic_error("Texture::generate_mipmaps: face " +
+                               std::to_string(static_cast<int>(face)) + " has no level_base image");
+    derive_levels(face);
+    update();
+}
+
+void Texture::derive_levels(CubeFace face) {
     const int b = params_.base_level;
-    if (image(b).empty())
-        throw std::logic_error("Texture::generate_mipmaps: level_base " + std::to_string(b) +
-                               " is empty");
-    const TextureImage& base = image(b);
+    auto& lv = levels(face);
+    const TextureImage& base = lv[static_cast<std::size_t>(b)];
     const int p = std::min(floor_log2(std::max({base.width(), base.height(), base.depth()})) + b,
                            kMaxLevels - 1);
     const int dims = target_ == TextureTarget::Texture1D   ? 1
                      : target_ == TextureTarget::Texture3D ? 3
                                                            : 2;
-    for (int f = 0; f < face_count(); ++f) {
-        auto& lv = levels(static_cast<CubeFace>(f));
-        for (int k = b + 1; k <= p; ++k) {
-            if (lv[static_cast<std::size_t>(k - 1)].empty())
-                throw std::logic_error("Texture::generate_mipmaps: face " + std::to_string(f) +
-                                       " has no level_base image");
-            lv[static_cast<std::size_t>(k)] = half_size(lv[static_cast<std::size_t>(k - 1)], dims);
-        }
-    }
-    update();
+    for (int k = b + 1; k <= p; ++k)
+        lv[static_cast<std::size_t>(k)] = half_size(lv[static_cast<std::size_t>(k - 1)], dims);
 }
 
 } // namespace candela
