@@ -30,9 +30,14 @@ void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     Context* ctx = recorded_context([=] { glViewport(x, y, w, h); });
     if (!ctx) return;
     if (w < 0 || h < 0) return ctx->record_error(GL_INVALID_VALUE);
-    // Silently clamped to the implementation's MAX_VIEWPORT_DIMS (spec 2.11.1).
+    // Silently clamped to the implementation's MAX_VIEWPORT_DIMS (spec 2.11.1), and the origin
+    // to Mesa's viewport bounds (its VIEWPORT_BOUNDS_RANGE, -32768..32767, measured): a draw
+    // then never meets a viewport the rasterizer cannot hold, and glGet reports what Mesa does.
+    constexpr GLint kLowest = -32768, kHighest = 32767;
     w = std::min(w, Framebuffer::kMaxDimension);
     h = std::min(h, Framebuffer::kMaxDimension);
+    x = std::clamp(x, kLowest, kHighest);
+    y = std::clamp(y, kLowest, kHighest);
     ctx->state.viewport.rect = ViewportRect{x, y, w, h};
 }
 
