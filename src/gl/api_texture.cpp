@@ -9,6 +9,7 @@
 #include "gl/pixel_types.hpp"
 #include "gl/pixel_unpack.hpp"
 #include "gl/texture_compression.hpp"
+#include "gl/texture_memory.hpp"
 #include "gl/texture_unpack.hpp" // packed pixels and pixel transfer in TexImage
 
 #include <GL/gl.h>
@@ -301,7 +302,8 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
             return ctx->record_error(GL_INVALID_VALUE);
         // Accepted images report their size; refused ones report zeros (no error).
         const bool fits = (border == 0 || border == 1) && size_fits(*proxy, level, s, border) &&
-                          (*proxy != TextureTarget::CubeMap || s.w == s.h);
+                          (*proxy != TextureTarget::CubeMap || s.w == s.h) &&
+                          fits_texture_memory(*ptf, s.w, s.h, s.d);
         ProxyLevel& p =
             ctx->proxy_levels[static_cast<std::size_t>(*proxy)][static_cast<std::size_t>(level)];
         p = fits ? ProxyLevel{s.w, s.h, s.d, static_cast<GLenum>(ifmt), border} : ProxyLevel{};
@@ -317,6 +319,7 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
         return ctx->record_error(e);
     if (it->target == TextureTarget::CubeMap && s.w != s.h)
         return ctx->record_error(GL_INVALID_VALUE);
+    if (!fits_texture_memory(*tf, s.w, s.h, s.d)) return ctx->record_error(GL_OUT_OF_MEMORY);
     try {
         std::vector<Rgba> texels;
         unpack_any(*ctx, dims, s, format, type, pixels, texels);

@@ -1,5 +1,5 @@
-// Hostile sizes (issue 16): viewports far outside the window. Each must answer at once, as Mesa
-// 22.3 does (values measured with llvmpipe and stated below).
+// Hostile sizes (issue 16): viewports far outside the window, texture images too large to hold.
+// Each must answer at once, as Mesa 22.3 does (values measured with llvmpipe and stated below).
 #include "gl_fixture.hpp"
 
 #include <array>
@@ -50,6 +50,43 @@ TEST_F(GlRobustness, ViewportIsClampedToMesasBoundsAndDrawsRaiseNothing) {
     glViewport(0, 0, -1, 4);
     EXPECT_EQ(glGetError(), GL_INVALID_VALUE);
     EXPECT_EQ(viewport(), (std::array<GLint, 4>{0, 0, 16384, 16384})); // unchanged
+}
+
+GLint level0_width(GLenum target) {
+    GLint w = -1;
+    glGetTexLevelParameteriv(target, 0, GL_TEXTURE_WIDTH, &w);
+    return w;
+}
+
+TEST_F(GlRobustness, TextureImageOverOneGibibyteIsOutOfMemoryAndChangesNothing) {
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    const unsigned char texels[2 * 2 * 4] = {};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    ASSERT_EQ(glGetError(), GL_NO_ERROR);
+    // 16384 x 16384 RGBA32F is 4 GiB: Mesa answers OUT_OF_MEMORY at once, the level keeps its
+    // image.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F_ARB, 16384, 16384, 0, GL_RGBA, GL_FLOAT, nullptr);
+    EXPECT_EQ(glGetError(), GL_OUT_OF_MEMORY);
+    EXPECT_EQ(level0_width(GL_TEXTURE_2D), 2);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F_ARB, 16384, 8192, 0, GL_RGBA, GL_FLOAT, nullptr);
+    EXPECT_EQ(glGetError(), GL_OUT_OF_MEMORY); // 2 GiB
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, 2048, 2048, 2048, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    EXPECT_EQ(glGetError(), GL_OUT_OF_MEMORY); // 32 GiB, within MAX_3D_TEXTURE_SIZE
+    // Proxies answer the same question without an error: refused as width 0, and 1 GiB
+    // (8192 x 8192 RGBA32F, 16384 x 16384 RGBA8) accepted.
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA32F_ARB, 16384, 16384, 0, GL_RGBA, GL_FLOAT,
+                 nullptr);
+    EXPECT_EQ(level0_width(GL_PROXY_TEXTURE_2D), 0);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA32F_ARB, 8192, 8192, 0, GL_RGBA, GL_FLOAT, nullptr);
+    EXPECT_EQ(level0_width(GL_PROXY_TEXTURE_2D), 8192);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    EXPECT_EQ(level0_width(GL_PROXY_TEXTURE_2D), 16384);
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+    glDeleteTextures(1, &tex);
 }
 
 } // namespace
