@@ -1,25 +1,17 @@
 #include "gl/display_lists.hpp"
 
-#include <limits>
-
 namespace candela::gl {
 
 GLuint DisplayLists::generate(GLsizei range) {
     if (range <= 0) return 0;
-    const auto n = static_cast<GLuint>(range);
-    GLuint first = 1;
-    for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first < first + n;
-         it = lists_.lower_bound(first)) {
-        if (it->first >= std::numeric_limits<GLuint>::max() - n) return 0;
-        first = it->first + 1;
-    }
-    // Reserve the names with empty lists so a second glGenLists does not return them.
-    for (GLuint i = 0; i < n; ++i) lists_[first + i] = std::make_shared<const DisplayList>();
-    return first;
+    return names_.reserve(static_cast<GLuint>(range)); // names only: lists_ gets none yet
 }
 
 void DisplayLists::remove(GLuint first, GLsizei range) {
-    for (GLsizei i = 0; i < range; ++i) lists_.erase(first + static_cast<GLuint>(i));
+    if (range <= 0) return;
+    const auto count = static_cast<GLuint>(range);
+    lists_.erase(lists_.lower_bound(first), lists_.upper_bound(last_name(first, count)));
+    names_.release(first, count);
 }
 
 void DisplayLists::call(GLuint name) {

@@ -3,6 +3,8 @@
 // glEndList, each kept as a closure over copies of its arguments. Commands that the spec says are
 // executed immediately are simply never recorded.
 
+#include "gl/name_ranges.hpp"
+
 #include <GL/gl.h>
 
 #include <functional>
@@ -35,10 +37,12 @@ class DisplayLists {
     /// glEndList: the new list replaces any list of that name.
     void end() {
         lists_[compiling_] = std::move(pending_);
+        names_.add(compiling_);
         compiling_ = 0;
     }
 
-    bool exists(GLuint name) const { return lists_.count(name) != 0; }
+    /// glIsList: the name was generated or given a list, and not deleted since.
+    bool exists(GLuint name) const { return names_.contains(name); }
     /// Reserves `range` consecutive unused names (glGenLists); 0 if impossible.
     GLuint generate(GLsizei range);
     void remove(GLuint first, GLsizei range);
@@ -63,6 +67,7 @@ class DisplayLists {
     GLenum mode() const { return mode_; }
 
   private:
+    NameRanges names_; // every name in use; lists_ holds those that were given a list
     std::map<GLuint, std::shared_ptr<const DisplayList>> lists_;
     std::shared_ptr<DisplayList> pending_;
     GLuint compiling_ = 0;

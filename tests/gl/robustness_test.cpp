@@ -1,5 +1,6 @@
-// Hostile sizes (issue 16): viewports far outside the window, texture images too large to hold.
-// Each must answer at once, as Mesa 22.3 does (values measured with llvmpipe and stated below).
+// Hostile sizes (issue 16): viewports far outside the window, texture images too large to hold,
+// display-list ranges of 2^31 names. Each must answer at once, as Mesa 22.3 does where it
+// answers at all (values measured with llvmpipe and stated below).
 #include "gl_fixture.hpp"
 
 #include <array>
@@ -87,6 +88,42 @@ TEST_F(GlRobustness, TextureImageOverOneGibibyteIsOutOfMemoryAndChangesNothing) 
     EXPECT_EQ(level0_width(GL_PROXY_TEXTURE_2D), 16384);
     EXPECT_EQ(glGetError(), GL_NO_ERROR);
     glDeleteTextures(1, &tex);
+}
+
+TEST_F(GlRobustness, ListRangesOfBillionsOfNamesAreReservedAndFreedAtOnce) {
+    // Spec 5.4: glGenLists returns 0 only when no run of `range` unused names is left (no error
+    // then). Mesa 22 does not return from this call; Candela keeps names as ranges.
+    const GLuint first = glGenLists(0x7fffffff);
+    EXPECT_EQ(first, 1u);
+    EXPECT_TRUE(glIsList(1));
+    EXPECT_TRUE(glIsList(0x7fffffffu));
+    EXPECT_FALSE(glIsList(0x80000000u));
+    EXPECT_EQ(glGenLists(0x7fffffff), 0x80000000u); // names 0x80000000 .. 0xfffffffe
+    EXPECT_EQ(glGenLists(2), 0u);                   // only 0xffffffff is left
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+    EXPECT_EQ(glGenLists(1), 0xffffffffu);
+    EXPECT_EQ(glGenLists(1), 0u);
+
+    // A reserved name takes a list; deleting the whole range frees the names and the list.
+    glNewList(5, GL_COMPILE);
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glEndList();
+    glDeleteLists(1, 0x7fffffff);
+    EXPECT_FALSE(glIsList(5));
+    EXPECT_TRUE(glIsList(0x80000000u));
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glCallList(5); // deleted: nothing runs
+    GLfloat clear[4] = {-1, -1, -1, -1};
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    EXPECT_EQ(clear[0], 0.0f);
+    EXPECT_EQ(glGenLists(3), 1u); // the freed run is found again
+    glDeleteLists(0x80000000u, 0x7fffffff);
+    glDeleteLists(0xffffffffu, 0x7fffffff); // runs past the last name: what exists is freed
+    EXPECT_FALSE(glIsList(0xffffffffu));
+    EXPECT_EQ(glGenLists(-1), 0u);
+    EXPECT_EQ(glGetError(), GL_INVALID_VALUE);
+    EXPECT_EQ(glGenLists(0), 0u);
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
 }
 
 } // namespace
