@@ -12,7 +12,8 @@
  *             (last, first) and by glDrawElements (last, first);
  *   row 7:    polygon mode GL_LINE (the hidden diagonal): quads by glBegin and glDrawElements,
  *             a quad strip, glEvalMesh2(GL_FILL), a filled quad while only back faces are
- *             GL_LINE, and glDrawRangeElements smooth and flat. */
+ *             GL_LINE, glDrawRangeElements smooth and flat, and a quad drawn with a second one
+ *             that the view volume clips (which moves the whole draw to Mesa's other cut). */
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -39,11 +40,15 @@ enum Method {
 
 static const GLfloat kQuad[4][2] = {{2, 2}, {30, 4}, {28, 30}, {4, 27}};
 static const GLfloat kConcave[4][2] = {{2, 2}, {30, 4}, {12, 12}, {4, 27}};
+/* kQuad and a quad that reaches past the right edge of the cell's view volume. */
+static const GLfloat kWithClipped[8][2] = {{2, 2},   {30, 4},  {28, 30}, {4, 27},
+                                           {20, 12}, {44, 14}, {42, 20}, {22, 19}};
 /* A strip of two quads: polygon order s0 s1 s3 s2, then s2 s3 s5 s4. */
 static const GLfloat kStrip[6][2] = {{2, 2}, {30, 3}, {3, 15}, {29, 17}, {2, 30}, {30, 29}};
-static const GLfloat kColors[6][4] = {{0.9f, 0.1f, 0.2f, 1.0f}, {0.2f, 0.8f, 0.1f, 1.0f},
+static const GLfloat kColors[8][4] = {{0.9f, 0.1f, 0.2f, 1.0f}, {0.2f, 0.8f, 0.1f, 1.0f},
                                       {0.1f, 0.3f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.2f, 1.0f},
-                                      {0.7f, 0.2f, 0.8f, 1.0f}, {0.1f, 0.8f, 0.7f, 1.0f}};
+                                      {0.7f, 0.2f, 0.8f, 1.0f}, {0.1f, 0.8f, 0.7f, 1.0f},
+                                      {0.6f, 0.6f, 0.6f, 1.0f}, {0.3f, 0.1f, 0.5f, 1.0f}};
 
 static PFNGLPROVOKINGVERTEXEXTPROC g_provoking;
 static PFNGLMULTIDRAWARRAYSPROC g_multi_draw_arrays;
@@ -60,7 +65,7 @@ static void convention(int first, int flat) {
 
 /* Draws n vertices of `positions` (coloured kColors[0..n-1]) as `mode` by `method`. */
 static void draw(enum Method method, GLenum mode, const GLfloat (*positions)[2], int n) {
-    static const GLuint kIndices[6] = {0, 1, 2, 3, 4, 5};
+    static const GLuint kIndices[8] = {0, 1, 2, 3, 4, 5, 6, 7};
     const GLint first = 0;
     const GLsizei count = n;
     GLuint list = 0;
@@ -177,6 +182,8 @@ static void scene(void) {
     cell(6, 7);
     draw(DRAW_RANGE_ELEMENTS, GL_QUADS, kQuad, 4);
     convention(0, 0);
+    cell(7, 7);
+    draw(IMMEDIATE, GL_QUADS, kWithClipped, 8);
 }
 
 int main(int argc, char** argv) {

@@ -24,9 +24,13 @@ inline bool colours_vary_per_vertex(const RenderState& s, const VertexStream& v)
 
 /// Whether a vertex of the (transformed) buffer is outside a frustum or enabled user plane.
 inline bool any_vertex_clipped(const VertexBuffer& vb, const VertexLayout& L) {
-    ClipVertex v{};
+    ClipVertex v{}; // only what outcode() reads: the position and the user clip distances
     for (std::size_t i = 0; i < vb.count(); ++i) {
-        for (int s = 0; s < L.count; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
+        for (int s = 0; s < 4; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
+        for (int p = 0; p < L.user_planes; ++p) {
+            const int s = L.clip_dist + p;
+            v[static_cast<std::size_t>(s)] = vb.get(s, i);
+        }
         if (outcode(v.data(), L) != 0) return true;
     }
     return false;
