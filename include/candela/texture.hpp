@@ -243,13 +243,17 @@ class Texture {
     /// drop the last source row / column / image.
     /// Throws std::logic_error when the base level is empty.
     void generate_mipmaps();
-    /// The same after a change to the base texels [x0, x1) x [y0, y1) of one face: each level
+    /// The same for one face (GENERATE_MIPMAP as each cube face is loaded, as Mesa does; a
+    /// texture other than a cube map has only PositiveX). Throws when that face's base is empty.
+    void generate_mipmaps(CubeFace face);
+    /// The same for one face after a change to its base texels [x0, x1) x [y0, y1): each level
     /// recomputes only the texels whose 2x2 box reaches the changed ones, with the same values
-    /// generate_mipmaps gives. Images with a border, 3D images and levels not yet of the
-    /// generated size are generated whole.
+    /// generate_mipmaps gives. Images with a border, 3D images and levels not made by
+    /// generate_mipmaps are generated whole.
     void generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1);
 
   private:
+    void derive_levels(CubeFace face);
     std::vector<TextureImage>& levels(CubeFace face);
     void update();
 

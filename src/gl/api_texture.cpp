@@ -9,6 +9,7 @@
 #include "gl/pixel_types.hpp"
 #include "gl/pixel_unpack.hpp"
 #include "gl/texture_compression.hpp"
+#include "gl/texture_memory.hpp"
 #include "gl/texture_unpack.hpp"       // packed pixels and pixel transfer in TexImage
 #include "gl/texture_unpack_bytes.hpp" // the UNSIGNED_BYTE fast path
 
@@ -209,10 +210,10 @@ void set_level_format(Context& ctx, ImageTarget it, GLint level, GLint ifmt) {
     obj.internal_format[static_cast<std::size_t>(it.face)][static_cast<std::size_t>(level)] =
         static_cast<GLenum>(ifmt);
     // An empty base image (a legal zero size, or a border with nothing inside) has no levels
-    // to derive.
+    // to derive. A cube map derives the face just loaded: the others may not be loaded yet.
     if (obj.generate_mipmap && level == obj.texture->params().base_level &&
-        !obj.texture->image(level).empty())
-        obj.texture->generate_mipmaps();
+        !obj.texture->image(level, it.face).empty())
+        obj.texture->generate_mipmaps(it.face);
 }
 
 void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureImage image) {
@@ -308,7 +309,8 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
             return ctx->record_error(GL_INVALID_VALUE);
         // Accepted images report their size; refused ones report zeros (no error).
         const bool fits = (border == 0 || border == 1) && size_fits(*proxy, level, s, border) &&
-                          (*proxy != TextureTarget::CubeMap || s.w == s.h);
+                          (*proxy != TextureTarget::CubeMap || s.w == s.h) &&
+                          fits_texture_memory(*ptf, s.w, s.h, s.d);
         ProxyLevel& p =
             ctx->proxy_levels[static_cast<std::size_t>(*proxy)][static_cast<std::size_t>(level)];
         p = fits ? ProxyLevel{s.w, s.h, s.d, static_cast<GLenum>(ifmt), border} : ProxyLevel{};
@@ -324,6 +326,7 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
         return ctx->record_error(e);
     if (it->target == TextureTarget::CubeMap && s.w != s.h)
         return ctx->record_error(GL_INVALID_VALUE);
+    if (!fits_texture_memory(*tf, s.w, s.h, s.d)) return ctx->record_error(GL_OUT_OF_MEMORY);
     try {
         std::vector<Rgba> texels;
         if (dims < 3 && takes_bytes_path(format, type, pixels, ctx->pixels.transfer)) {

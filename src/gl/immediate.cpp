@@ -17,11 +17,16 @@ void push4(std::vector<float>& v, Vec4 a) {
 } // namespace
 
 void ImmediateAttribute::start_varying(std::size_t vertex, Vec4 v) {
-    // The first vertex that differs: every vertex before it had the first value.
-    values_.reserve(2 * (vertex + 1) * static_cast<std::size_t>(components_));
-    for (std::size_t i = 0; i < vertex; ++i) append(first_);
-    varies_ = true;
+    make_array(vertex);
     append(v);
+}
+
+void ImmediateAttribute::make_array(std::size_t vertices) {
+    if (varies_) return;
+    // Every vertex so far had the first value.
+    values_.reserve(2 * (vertices + 1) * static_cast<std::size_t>(components_));
+    for (std::size_t i = 0; i < vertices; ++i) append(first_);
+    varies_ = true;
 }
 
 AttributeArray ImmediateAttribute::stream() const {
@@ -33,6 +38,7 @@ AttributeArray ImmediateAttribute::stream() const {
 
 void Immediate::begin(PrimitiveType mode) {
     active_ = true;
+    color_given_ = secondary_given_ = false;
     mode_ = mode;
     // clear() keeps the capacity: steady-state immediate mode allocates nothing.
     position_.clear(), color_.clear(), secondary_.clear(), normal_.clear(), fog_.clear();
@@ -77,6 +83,10 @@ VertexStream Immediate::end() {
     VertexStream s;
     s.vertex_count = size();
     s.position = AttributeArray::array(position_.data(), 4);
+    // A colour given with glColor inside Begin/End is per vertex even when every vertex has
+    // the same one: Mesa then cuts quads differently (pipeline/quad_cut.hpp).
+    if (color_given_) color_.make_array(size());
+    if (secondary_given_) secondary_.make_array(size());
     s.color = color_.stream();
     s.secondary_color = secondary_.stream();
     s.normal = normal_.stream();
