@@ -5,32 +5,18 @@
 #include <cstring>
 
 namespace candela::gl {
-namespace {
-
-void push4(std::vector<float>& v, Vec4 a) {
-    v.push_back(a.x);
-    v.push_back(a.y);
-    v.push_back(a.z);
-    v.push_back(a.w);
-}
-
-} // namespace
-
-void ImmediateAttribute::start_varying(std::size_t vertex, Vec4 v) {
-    make_array(vertex);
-    append(v);
-}
-
 void ImmediateAttribute::make_array(std::size_t vertices) {
     if (varies_) return;
     // Every vertex so far had the first value.
-    values_.reserve(2 * (vertices + 1) * static_cast<std::size_t>(components_));
-    for (std::size_t i = 0; i < vertices; ++i) append(first_);
+    values_.reserve(2 * (vertices + 1));
+    values_.assign(vertices, first_);
     varies_ = true;
 }
 
 AttributeArray ImmediateAttribute::stream() const {
-    if (varies_) return AttributeArray::array(values_.data(), components_);
+    if (varies_)
+        return AttributeArray::array(reinterpret_cast<const float*>(values_.data()), components_,
+                                     4);
     Vec4 c{0, 0, 0, 1};
     std::memcpy(&c, &first_, sizeof(float) * static_cast<std::size_t>(components_));
     return AttributeArray::value(c);
@@ -49,7 +35,7 @@ void Immediate::begin(PrimitiveType mode) {
 
 void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     const std::size_t n = size();
-    push4(position_, p);
+    position_.push_back(p);
     color_.add(n, c.color);
     secondary_.add(n, c.secondary_color);
     normal_.add(n, Vec4{c.normal.x, c.normal.y, c.normal.z, 0});
@@ -82,7 +68,7 @@ VertexStream Immediate::end() {
     active_ = false;
     VertexStream s;
     s.vertex_count = size();
-    s.position = AttributeArray::array(position_.data(), 4);
+    s.position = AttributeArray::array(reinterpret_cast<const float*>(position_.data()), 4);
     // A colour given with glColor inside Begin/End is per vertex even when every vertex has
     // the same one: Mesa then cuts quads differently (pipeline/quad_cut.hpp).
     if (color_given_) color_.make_array(size());

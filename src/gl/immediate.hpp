@@ -8,8 +8,8 @@
 #include "candela/vertex_stream.hpp"
 
 #include <array>
-#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -18,8 +18,9 @@ namespace candela::gl {
 struct CurrentAttributes;
 
 /// One attribute of the vertices between Begin and End: held as one constant while every
-/// vertex brings the same value (bit for bit), and as one value a vertex from the first vertex
-/// that differs. Most programs change two or three of the thirteen per vertex.
+/// vertex brings the same value (bit for bit, all four floats: callers pass an attribute of
+/// fewer components with fixed values in the rest), and as one value a vertex from the first
+/// vertex that differs. Most programs change two or three of the thirteen per vertex.
 class ImmediateAttribute {
   public:
     explicit ImmediateAttribute(int components = 4) : components_(components) {}
@@ -29,12 +30,14 @@ class ImmediateAttribute {
     }
     /// The value of vertex `vertex` (vertices 0 .. vertex - 1 were added before).
     void add(std::size_t vertex, Vec4 v) {
-        if (varies_) return append(v);
-        if (vertex == 0) {
+        if (varies_) {
+            values_.push_back(v);
+        } else if (vertex == 0) {
             first_ = v;
-            return;
+        } else if (std::memcmp(&v, &first_, sizeof(Vec4)) != 0) { // -0 and NaN bits count
+            make_array(vertex);
+            values_.push_back(v);
         }
-        if (!same_as_first(v)) start_varying(vertex, v);
     }
     /// One value a vertex from now on, whatever the values: the `vertices` added so far as an
     /// array of the first value.
@@ -43,23 +46,10 @@ class ImmediateAttribute {
     AttributeArray stream() const;
 
   private:
-    bool same_as_first(Vec4 v) const { // bit for bit: -0 and NaN payloads count
-        const float a[4] = {v.x, v.y, v.z, v.w}, b[4] = {first_.x, first_.y, first_.z, first_.w};
-        bool same = true;
-        for (int k = 0; k < components_; ++k)
-            same &= std::bit_cast<std::uint32_t>(a[k]) == std::bit_cast<std::uint32_t>(b[k]);
-        return same;
-    }
-    void append(Vec4 v) {
-        const float a[4] = {v.x, v.y, v.z, v.w};
-        values_.insert(values_.end(), a, a + components_);
-    }
-    void start_varying(std::size_t vertex, Vec4 v);
-
     int components_;
     bool varies_ = false;
     Vec4 first_;
-    std::vector<float> values_;
+    std::vector<Vec4> values_; // four floats a vertex, whatever components_
 };
 
 class Immediate {
@@ -87,7 +77,7 @@ class Immediate {
   private:
     bool active_ = false, color_given_ = false, secondary_given_ = false;
     PrimitiveType mode_ = PrimitiveType::Points;
-    std::vector<float> position_;
+    std::vector<Vec4> position_;
     ImmediateAttribute color_{4}, secondary_{4}, normal_{4}, fog_{1}, index_{1};
     std::array<ImmediateAttribute, kMaxTextureUnits> tex_; // four components each
     std::vector<std::uint8_t> edge_flags_;

@@ -29,6 +29,7 @@ TEST(ImmediateAttribute, TheFirstDifferentVertexTurnsItIntoAnArray) {
     const AttributeArray s = a.stream();
     ASSERT_NE(s.data, nullptr);
     EXPECT_EQ(s.size, 4);
+    EXPECT_EQ(s.stride, 4u);
     const float want[16] = {1, 2, 3, 4, 1, 2, 3, 4, 5, 6, 7, 8, 5, 6, 7, 8};
     EXPECT_EQ(std::memcmp(s.data, want, sizeof want), 0);
     a.clear(); // the next Begin starts as a constant again
@@ -37,16 +38,18 @@ TEST(ImmediateAttribute, TheFirstDifferentVertexTurnsItIntoAnArray) {
     EXPECT_EQ(a.stream().constant.x, 9.0f);
 }
 
-TEST(ImmediateAttribute, ComparesBitsAndOnlyItsOwnComponents) {
+TEST(ImmediateAttribute, ComparesBitsAndKeepsItsComponentCount) {
     ImmediateAttribute zero(1);
     zero.add(0, Vec4{0.0f, 0, 0, 1});
     zero.add(1, Vec4{-0.0f, 0, 0, 1}); // -0 is another value
     ASSERT_NE(zero.stream().data, nullptr);
-    EXPECT_TRUE(std::signbit(zero.stream().data[1]));
+    EXPECT_EQ(zero.stream().size, 1);
+    EXPECT_EQ(zero.stream().stride, 4u); // four floats a vertex
+    EXPECT_TRUE(std::signbit(zero.stream().data[4]));
     ImmediateAttribute nan(1);
     const float q = std::numeric_limits<float>::quiet_NaN();
     nan.add(0, Vec4{q, 0, 0, 1});
-    nan.add(1, Vec4{q, 5, 0, 1}); // y is not a component of a 1-component attribute
+    nan.add(1, Vec4{q, 0, 0, 1}); // the same NaN bits: still the constant
     EXPECT_EQ(nan.stream().data, nullptr);
     EXPECT_TRUE(std::isnan(nan.stream().constant.x));
     EXPECT_EQ(nan.stream().constant.w, 1.0f);
