@@ -17,7 +17,7 @@ class TexelConverter {
 
     TextureFormat format() const { return format_; }
     /// convert_to_texel(format(), c).
-    Rgba operator()(Rgba c) const;
+    Rgba operator()(Rgba c) const { return convert_(c); }
 
     /// Table 3.15 then 3.20: the channel (0..3 = R, G, B, A) of the incoming RGBA colour that
     /// channel t of the stored texel is made from, or -1 when that channel is a constant.
@@ -30,6 +30,7 @@ class TexelConverter {
 
   private:
     TextureFormat format_;
+    TexelConvertFn convert_;
     std::array<int, 4> source_{};
     std::array<std::array<float, 4>, 256> unorm8_{};
 };

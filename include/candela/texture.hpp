@@ -69,6 +69,10 @@ Rgba expand_base_format(BaseFormat base, Rgba components);
 Rgba convert_to_texel(TextureFormat format, Rgba color);
 /// convert_to_texel for a format known to be valid (is_valid), without checking it.
 Rgba convert_valid_texel(TextureFormat format, Rgba color);
+/// convert_valid_texel for one format as a function of the colour alone, its format switches
+/// resolved at compile time (TexelConverter takes it once per image).
+using TexelConvertFn = Rgba (*)(Rgba);
+TexelConvertFn texel_convert_function(TextureFormat format);
 
 /// One mipmap level (or one cube face of one level). 1D and 2D images have depth 1; a 3D image
 /// (EXT_texture3D, GL 1.2) is `depth` 2D images stacked along r.

@@ -91,6 +91,38 @@ TEST(TexelConverter, QuantizesAsTheFixedModuleRule) {
     }
 }
 
+TEST(TexelConverter, QuantizesAsTheFixedModuleRuleAroundEveryHalfwayPoint) {
+    // Channel c of `format` has `bits` bits: floats a few ulps either side of (k + 1/2) / max.
+    struct Case {
+        TextureFormat format;
+        int channel, bits;
+    };
+    const Case cases[] = {{{BaseFormat::Rgba, TexelPrecision::Bits8}, 0, 8},
+                          {{BaseFormat::Rgba, TexelPrecision::Bits4}, 2, 4},
+                          {{BaseFormat::Rgb, TexelPrecision::Bits565}, 1, 6},
+                          {{BaseFormat::Rgba, TexelPrecision::Bits5551}, 0, 5},
+                          {{BaseFormat::Rgba, TexelPrecision::Bits5551}, 3, 1},
+                          {{BaseFormat::Luminance, TexelPrecision::Depth16}, 0, 16},
+                          {{BaseFormat::Luminance, TexelPrecision::Depth24}, 0, 24}};
+    for (const Case& t : cases) {
+        const std::uint32_t max = (1u << t.bits) - 1u;
+        const std::uint32_t step = t.bits > 16 ? 251 : 1;
+        for (std::uint32_t k = 0; k < max; k += step) {
+            float v = static_cast<float>((k + 0.5) / max);
+            for (int i = 0; i < 4; ++i) v = std::nextafter(v, 0.0f);
+            for (int i = 0; i < 9; ++i, v = std::nextafter(v, 2.0f)) {
+                float in[4] = {0, 0, 0, 0};
+                in[t.channel] = v;
+                const Rgba out = convert_to_texel(t.format, Rgba{in[0], in[1], in[2], in[3]});
+                const float got[4] = {out.r, out.g, out.b, out.a};
+                const float want = through_unorm(v, t.bits);
+                ASSERT_EQ(std::memcmp(&got[t.channel], &want, sizeof want), 0)
+                    << t.bits << " bits, v = " << v;
+            }
+        }
+    }
+}
+
 TEST(TexelConverter, TheByteTableIsEveryCodeThroughTheReference) {
     for (const TextureFormat f : colour_formats()) {
         const TexelConverter convert(f);

@@ -30,7 +30,8 @@ std::array<int, 4> texel_sources(BaseFormat base) {
 
 } // namespace
 
-TexelConverter::TexelConverter(TextureFormat format) : format_(format) {
+TexelConverter::TexelConverter(TextureFormat format)
+    : format_(format), convert_(is_valid(format) ? texel_convert_function(format) : nullptr) {
     if (!is_valid(format))
         throw std::invalid_argument("TexelConverter: invalid texture format (base " +
                                     std::to_string(static_cast<int>(format.base)) + ", precision " +
@@ -44,10 +45,6 @@ TexelConverter::TexelConverter(TextureFormat format) : format_(format) {
         const Rgba t = convert_valid_texel(format, Rgba{v, v, v, v});
         unorm8_[static_cast<std::size_t>(k)] = {t.r, t.g, t.b, t.a};
     }
-}
-
-Rgba TexelConverter::operator()(Rgba c) const {
-    return convert_valid_texel(format_, c);
 }
 
 } // namespace candela

@@ -97,26 +97,21 @@ Rgba expand_base_format(BaseFormat base, Rgba c) {
 
 namespace {
 
-// unorm_to_float(unorm_from_float(v, bits), bits) for a fixed bit count, with the same
-// arithmetic in the same order (the fixed module's rule, docs/numerics.md) but no run-time
-// checks of the bit count, so the mipmap and upload loops inline it.
+// unorm_to_float(unorm_from_float(v, bits), bits) for a fixed bit count without branches or
+// run-time checks, so the mipmap and upload loops vectorize: NaN and v <= 0 give code 0, v >= 1
+// the largest, else floor(v * max + 0.5) with the product and the sum exact in double
+// (24 + 24 bits), which is the fixed module's round-half-up (docs/numerics.md).
 template <int Bits>
 float unorm(float v) {
     static_assert(Bits >= 1 && Bits <= 24);
-    constexpr std::uint32_t max = (1u << Bits) - 1u;
-    std::uint32_t code = max;
-    if (!(v > 0.0f)) {
-        code = 0;
-    } else if (v < 1.0f) {
-        const double x = static_cast<double>(v) * static_cast<double>(max);
-        const auto k = static_cast<std::uint32_t>(x);
-        code = k + (x - k >= 0.5 ? 1u : 0u);
-    }
+    constexpr double max = static_cast<double>((1u << Bits) - 1u);
+    const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+    const auto code = static_cast<std::uint32_t>(static_cast<double>(c) * max + 0.5);
     return static_cast<float>(code) / static_cast<float>(max);
 }
 
 // Quantize the four components as the precision stores them (.r also carries L and I).
-Rgba quantize(TexelPrecision p, Rgba c) {
+inline Rgba quantize(TexelPrecision p, Rgba c) {
     switch (p) {
     case TexelPrecision::Bits4:
         return {unorm<4>(c.r), unorm<4>(c.g), unorm<4>(c.b), unorm<4>(c.a)};
@@ -154,27 +149,74 @@ Rgba convert_to_texel(TextureFormat f, Rgba color) {
     return convert_valid_texel(f, color);
 }
 
-Rgba convert_valid_texel(TextureFormat f, Rgba color) {
-    // Table 3.15: which components of the RGBA colour the base format keeps.
-    Rgba kept = color;
+namespace {
+
+/// Table 3.15: the components of the RGBA colour base format B keeps (L and I in .r).
+template <BaseFormat B>
+Rgba kept_components(Rgba color) {
+    if constexpr (B == BaseFormat::Alpha) return {0, 0, 0, color.a};
+    if constexpr (B == BaseFormat::Luminance || B == BaseFormat::Intensity)
+        return {color.r, 0, 0, 1};
+    if constexpr (B == BaseFormat::LuminanceAlpha) return {color.r, 0, 0, color.a};
+    if constexpr (B == BaseFormat::Rgb) return {color.r, color.g, color.b, 1};
+    return color;
+}
+
+/// The conversion for one format, its switches resolved at compile time.
+template <BaseFormat B, TexelPrecision P>
+Rgba convert_as(Rgba color) {
+    return expand_base_format(B, quantize(P, kept_components<B>(color)));
+}
+
+template <BaseFormat B>
+TexelConvertFn for_precision(TexelPrecision p) {
+    switch (p) {
+    case TexelPrecision::Bits4:
+        return &convert_as<B, TexelPrecision::Bits4>;
+    case TexelPrecision::Bits565:
+        return &convert_as<B, TexelPrecision::Bits565>;
+    case TexelPrecision::Bits5551:
+        return &convert_as<B, TexelPrecision::Bits5551>;
+    case TexelPrecision::Bits8:
+        return &convert_as<B, TexelPrecision::Bits8>;
+    case TexelPrecision::Srgb8:
+        return &convert_as<B, TexelPrecision::Srgb8>;
+    case TexelPrecision::Half16:
+        return &convert_as<B, TexelPrecision::Half16>;
+    case TexelPrecision::Float32:
+        return &convert_as<B, TexelPrecision::Float32>;
+    case TexelPrecision::Depth16:
+        return &convert_as<B, TexelPrecision::Depth16>;
+    case TexelPrecision::Depth24:
+        return &convert_as<B, TexelPrecision::Depth24>;
+    case TexelPrecision::Depth32:
+        return &convert_as<B, TexelPrecision::Depth32>;
+    }
+    throw std::invalid_argument("texel_convert_function: unknown TexelPrecision");
+}
+
+} // namespace
+
+TexelConvertFn texel_convert_function(TextureFormat f) {
     switch (f.base) {
     case BaseFormat::Alpha:
-        kept = {0, 0, 0, color.a};
-        break;
+        return for_precision<BaseFormat::Alpha>(f.precision);
     case BaseFormat::Luminance:
-    case BaseFormat::Intensity:
-        kept = {color.r, 0, 0, 1};
-        break;
+        return for_precision<BaseFormat::Luminance>(f.precision);
     case BaseFormat::LuminanceAlpha:
-        kept = {color.r, 0, 0, color.a};
-        break;
+        return for_precision<BaseFormat::LuminanceAlpha>(f.precision);
+    case BaseFormat::Intensity:
+        return for_precision<BaseFormat::Intensity>(f.precision);
     case BaseFormat::Rgb:
-        kept = {color.r, color.g, color.b, 1};
-        break;
+        return for_precision<BaseFormat::Rgb>(f.precision);
     case BaseFormat::Rgba:
-        break;
+        return for_precision<BaseFormat::Rgba>(f.precision);
     }
-    return expand_base_format(f.base, quantize(f.precision, kept));
+    throw std::invalid_argument("texel_convert_function: unknown BaseFormat");
+}
+
+Rgba convert_valid_texel(TextureFormat f, Rgba color) {
+    return texel_convert_function(f)(color);
 }
 
 } // namespace candela
