@@ -157,7 +157,10 @@ void Context::draw(PrimitiveType type, const VertexStream& stream) {
 }
 
 namespace {
-thread_local Context* g_current = nullptr; // the one piece of global state: per thread
+// The one piece of global state: per thread. Every GL call reads it, so it takes the
+// initial-exec TLS model (a fixed offset from the thread pointer, no __tls_get_addr call), as
+// Mesa's dispatch pointer does; one pointer fits the static TLS glibc keeps for dlopen too.
+[[gnu::tls_model("initial-exec")]] thread_local Context* g_current = nullptr;
 }
 
 Context* current_context() {
