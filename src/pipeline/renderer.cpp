@@ -221,7 +221,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             for (std::size_t t = first; t < std::min(first + per_run, bins.tile_count()); ++t)
                 if (!bins.bin(t).empty() && !clip_rect(bins.rect(t), ctx.bounds).empty())
                     busy.push_back(t);
-            impl_->pool.run(busy.size(), [&](std::size_t run_index, int) {
+            const auto draw_tile = [&](std::size_t run_index, int) {
                 const std::size_t tile = busy[run_index];
                 const auto& bin = bins.bin(tile);
                 const pipeline::PixelRect rect = clip_rect(bins.rect(tile), ctx.bounds);
@@ -241,7 +241,14 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                     }
                 }
                 tile_samples[tile] = q.samples_passed;
-            });
+            };
+            // Work too small to share (a few thousand pixels at most) stays on this thread:
+            // waking the others would cost more than it saves.
+            constexpr std::uint64_t kMinSharedArea = 4096;
+            if (bins.box_area() < kMinSharedArea)
+                for (std::size_t i = 0; i < busy.size(); ++i) draw_tile(i, 0);
+            else
+                impl_->pool.run(busy.size(), draw_tile);
             if (impl_->on_tile_row)
                 impl_->on_tile_row(static_cast<int>(first / per_run) + 1, bins.tiles_y());
         }

@@ -38,8 +38,14 @@ class TileBins {
     }
     void clear() {
         for (auto& b : bins_) b.clear();
+        box_area_ = 0;
     }
+    /// The summed bounding-box area of the primitives binned since clear(): an upper bound of
+    /// the pixels they cover, which tells whether the work is worth other threads.
+    std::uint64_t box_area() const { return box_area_; }
     void add(PrimitiveKind kind, std::size_t index, const PixelRect& box) {
+        box_area_ += static_cast<std::uint64_t>(box.x1 - box.x0) *
+                     static_cast<std::uint64_t>(box.y1 - box.y0);
         const std::uint32_t entry =
             static_cast<std::uint32_t>(kind) << 30 | static_cast<std::uint32_t>(index);
         for (int ty = box.y0 / kTileSize; ty <= (box.y1 - 1) / kTileSize; ++ty)
@@ -58,6 +64,7 @@ class TileBins {
   private:
     int tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::vector<std::uint32_t>> bins_;
+    std::uint64_t box_area_ = 0;
 };
 
 } // namespace candela::pipeline
