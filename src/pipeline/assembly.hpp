@@ -25,9 +25,9 @@ inline constexpr unsigned kEdgesInPolygonOrder = 16u;
 
 /// Which diagonal GL_QUADS are cut along: the implementation's choice, made as Mesa 22's
 /// llvmpipe makes it (measured; docs/rasterization.md, "Quads"). Its draw module cuts
-/// (v0,v1,v3), (v1,v2,v3) in both conventions: indexed draws, display lists, and every draw while
-/// a polygon mode is not FILL. Its direct path for other draws cuts (v0,v1,v2), (v0,v2,v3) under
-/// the last-vertex convention and as the draw module under the first.
+/// (v0,v1,v3), (v1,v2,v3) in both conventions; its direct path, which some draws take
+/// (quad_cut.hpp says which), cuts (v0,v1,v2), (v0,v2,v3) under the last-vertex convention and
+/// as the draw module under the first.
 enum class QuadCut { AlongV1V3, AlongV0V2UnderLast };
 
 struct AssemblyInput {
