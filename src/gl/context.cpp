@@ -161,7 +161,7 @@ namespace {
 // initial-exec TLS model (a fixed offset from the thread pointer, no __tls_get_addr call), as
 // Mesa's dispatch pointer does; one pointer fits the static TLS glibc keeps for dlopen too.
 [[gnu::tls_model("initial-exec")]] thread_local Context* g_current = nullptr;
-}
+} // namespace
 
 Context* current_context() {
     return g_current;
