@@ -432,4 +432,9 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     return p;
 }
 
+bool stores_rgba8_unchanged(const FragmentProgram& p) {
+    return p.stage_count == 2 && p.stages[0] == shade_fn(ShadeModel::Smooth, false) &&
+           p.stages[1] == &store_rgba8<StoreMode::Replace> && p.mask.all() && !p.dither;
+}
+
 } // namespace candela::pipeline

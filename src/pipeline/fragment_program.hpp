@@ -79,6 +79,11 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
                                       const RasterLayout& raster, const Framebuffer& target,
                                       FragmentOptions options);
 
+/// Whether the program is smooth shading and the RGBA8 store alone (no texturing, colour sum,
+/// fog, tests, blending, logic op, masking, dithering or counting): each fragment's colour is
+/// then clamped and rounded into its pixel, which pixel rectangles do row by row.
+bool stores_rgba8_unchanged(const FragmentProgram& p);
+
 /// The quad routine of the general path: runs ctx.program's stages.
 void process_chain(FragmentQuad& q, const DrawContext& ctx);
 

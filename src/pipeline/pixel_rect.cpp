@@ -1,9 +1,11 @@
 // Pixel rectangles (pixel_rect.hpp): window fragments of glBitmap / glDrawPixels /
 // glCopyPixels through the general fragment chain (fragment_program.hpp), in 2x2 quads whose
 // lanes all carry the rectangle's constant attributes (so texture derivatives are zero: the
-// magnification filter, as for any constant coordinate).
+// magnification filter, as for any constant coordinate). When the chain would only clamp and
+// round into RGBA8 (stores_rgba8_unchanged), the colours are stored row by row instead.
 #include "pixel_rect.hpp"
 
+#include "candela/dither.hpp"
 #include "candela/pipeline.hpp"
 
 #include <algorithm>
@@ -98,9 +100,37 @@ std::uint64_t draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& opti
 
     const int x0 = cols.first, x1 = cols.first + static_cast<int>(cols.source.size());
     const int y0 = rows.first, y1 = rows.first + static_cast<int>(rows.source.size());
+    const auto w = static_cast<std::size_t>(rect.width);
+    if (rect.colors && !rect.indices && stores_rgba8_unchanged(program)) {
+        // What the chain would do, a row at a time: clamp, round (store_rgba8's rule), store.
+        const auto n = static_cast<std::size_t>(y1 - y0);
+        pool.run((n + kBandRows - 1) / kBandRows, [&](std::size_t band, int) {
+            const std::size_t r0 = band * kBandRows, r1 = std::min(n, r0 + kBandRows);
+            for (std::size_t r = r0; r < r1; ++r) {
+                const int j = rows.source[r];
+                if (j < 0) continue;
+                const int py = y0 + static_cast<int>(r);
+                Rgba8* row = target.color_row(py);
+                for (std::size_t k = 0; k < cols.source.size(); ++k) {
+                    const int i = cols.source[k];
+                    if (i < 0) continue;
+                    const std::size_t g =
+                        static_cast<std::size_t>(j) * w + static_cast<std::size_t>(i);
+                    if (rect.coverage && !rect.coverage[g]) continue;
+                    const int px = x0 + static_cast<int>(k);
+                    const Rgba c = clamp01(rect.colors[g]);
+                    const float t = dither_threshold(false, px, py);
+                    row[px] = {static_cast<std::uint8_t>(quantize_unorm(c.r, 8, t)),
+                               static_cast<std::uint8_t>(quantize_unorm(c.g, 8, t)),
+                               static_cast<std::uint8_t>(quantize_unorm(c.b, 8, t)),
+                               static_cast<std::uint8_t>(quantize_unorm(c.a, 8, t))};
+                }
+            }
+        });
+        return 0;
+    }
     const int band0 = y0 & ~1;
     const auto bands = static_cast<std::size_t>((y1 - band0 + kBandRows - 1) / kBandRows);
-    const auto w = static_cast<std::size_t>(rect.width);
 
     std::vector<std::uint64_t> band_samples(bands, 0); // ARB_occlusion_query, summed below
     pool.run(bands, [&](std::size_t band, int) {

@@ -218,3 +218,57 @@ TEST(RasterPosition, MatchesTheMatrixArithmetic) {
 
 } // namespace
 } // namespace candela
+
+namespace candela {
+namespace {
+
+// The row-by-row path of plain RGBA8 pixel rectangles against the quad chain: an alpha test
+// that always passes keeps the chain (an extra stage) and changes no pixel, so the two images
+// must be identical, over random images, positions, zooms, scissors and bitmaps.
+TEST(DrawPixels, TheRowPathDrawsWhatTheChainDraws) {
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> u(-0.2f, 1.2f);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int W = 1 + static_cast<int>(rng() % 40), H = 1 + static_cast<int>(rng() % 30);
+        const int w = 1 + static_cast<int>(rng() % 20), h = 1 + static_cast<int>(rng() % 12);
+        std::vector<Rgba> img(static_cast<std::size_t>(w * h));
+        for (Rgba& c : img) c = {u(rng), u(rng), u(rng), u(rng)};
+        std::vector<std::uint8_t> bits(img.size());
+        for (auto& b : bits) b = static_cast<std::uint8_t>(rng() % 4 != 0);
+        PixelRectangle r;
+        r.width = w, r.height = h;
+        r.colors = img.data();
+        if (trial % 3 == 0) r.coverage = bits.data();
+        r.x = std::uniform_real_distribution<double>(-5.0, W)(rng);
+        r.y = std::uniform_real_distribution<double>(-5.0, H)(rng);
+        const float zooms[] = {1.0f, 2.0f, -1.0f, 0.5f, 1.5f, -2.5f};
+        r.zoom_x = zooms[rng() % 6], r.zoom_y = zooms[rng() % 6];
+        RenderState plain;
+        plain.fragment.dither = trial % 2 == 0; // changes nothing at 8 bits
+        if (trial % 4 == 1) {
+            plain.scissor.enabled = true;
+            plain.scissor.rect = {static_cast<int>(rng() % 8), static_cast<int>(rng() % 8),
+                                  static_cast<int>(rng() % 30), static_cast<int>(rng() % 20)};
+        }
+        RenderState chained = plain;
+        chained.fragment.alpha_test.enabled = true;
+        chained.fragment.alpha_test.func = CompareFunc::Always;
+        FramebufferConfig cfg;
+        cfg.width = W, cfg.height = H;
+        Framebuffer a(cfg), b(cfg);
+        a.clear_color({0.3f, 0.6f, 0.9f, 0.5f});
+        b.clear_color({0.3f, 0.6f, 0.9f, 0.5f});
+        RendererOptions opt;
+        opt.threads = 1 + trial % 2;
+        Renderer renderer(opt);
+        renderer.draw_pixels(plain, r, a);
+        renderer.draw_pixels(chained, r, b);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                ASSERT_EQ(a.pixel(x, y), b.pixel(x, y))
+                    << "trial " << trial << " at " << x << "," << y;
+    }
+}
+
+} // namespace
+} // namespace candela
