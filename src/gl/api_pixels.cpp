@@ -144,9 +144,10 @@ void draw_pixels(Context& ctx, const PixelStoreModes& modes, GLsizei w, GLsizei 
             colors[i] = clamp01(index_to_rgba(t, ctx.pixel_maps, idx[i]));
         r.colors = colors.data();
     } else if (takes_bytes_path(format, type, pixels, t)) { // k / 255 by table, in [0, 1]
-        colors.resize(n);
-        unpacked_colors_from_bytes(modes, w, h, format, pixels, colors);
-        r.colors = colors.data();
+        std::vector<Rgba>& scratch = ctx.pixel_colors_scratch();
+        scratch.resize(n);
+        unpacked_colors_from_bytes(modes, w, h, format, pixels, scratch);
+        r.colors = scratch.data();
     } else {
         unpack_image(modes, w, h, format, type, pixels, colors);
         const bool identity = color_transfer_is_identity(t);

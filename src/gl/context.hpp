@@ -186,6 +186,9 @@ class Context {
     }
     bool index_mode() const { return index_bits > 0; }
     Framebuffer* framebuffer() { return framebuffer_.get(); }
+    /// Scratch for the colours of a glDrawPixels image, kept between calls so that drawing the
+    /// same size again allocates (and page-faults) nothing.
+    std::vector<Rgba>& pixel_colors_scratch() { return pixel_colors_; }
     Renderer& renderer() { return renderer_; }
 
     /// Draw a stream with the current state (no-op without a drawable).
@@ -206,6 +209,7 @@ class Context {
     bool drawable_bound_once_ = false;
     std::unique_ptr<Framebuffer> framebuffer_;
     Renderer renderer_;
+    std::vector<Rgba> pixel_colors_;
 };
 
 /// The calling thread's current context, or null.
