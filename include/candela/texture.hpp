@@ -112,8 +112,6 @@ class TextureImage {
     /// (as from_stored), row-major, image after image. Throws std::out_of_range for a box
     /// outside the stored image and std::invalid_argument for a size mismatch.
     void replace_stored(int x, int y, int z, int w, int h, int d, std::span<const Rgba> texels);
-    /// Every stored texel, for overwriting with stored values (Texture::overwrite_stored).
-    std::span<Rgba> stored_texels() { return texels_; }
 
     static constexpr int kMaxSize = 1 << 15;
 
@@ -150,6 +148,9 @@ class TextureImage {
     }
 
   private:
+    friend class Texture; // overwrite_stored hands out stored_texels()
+    /// Every stored texel, for overwriting with stored values (Texture::overwrite_stored).
+    std::span<Rgba> stored_texels() { return texels_; }
     /// An image of the sizes and format with no texels yet, after every check of the
     /// constructors (border_dims 0) or with_border (1 to 3); `count` texels are to come.
     static TextureImage shaped(int border_dims, int width, int height, int depth,

@@ -3,8 +3,6 @@
 
 #include "candela/texture.hpp"
 
-#include "candela/texel_converter.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,7 +38,7 @@ TextureImage::TextureImage(int width, int height, int depth, TextureFormat forma
                            std::span<const Rgba> texels) {
     *this = shaped(0, width, height, depth, format, texels.size());
     texels_.reserve(texels.size());
-    const TexelConverter convert(format);
+    const TexelConvertFn convert = texel_convert_function(format); // validated above
     for (const Rgba& c : texels) texels_.push_back(convert(c));
 }
 
@@ -105,7 +103,7 @@ TextureImage TextureImage::with_border(int dims, int width, int height, int dept
                                        TextureFormat format, std::span<const Rgba> texels) {
     TextureImage img = shaped(dims, width, height, depth, format, texels.size());
     img.texels_.reserve(texels.size());
-    const TexelConverter convert(format);
+    const TexelConvertFn convert = texel_convert_function(format); // validated above
     for (const Rgba& c : texels) img.texels_.push_back(convert(c));
     return img;
 }
@@ -304,7 +302,7 @@ TextureImage half_size_2d(const TextureImage& src) {
     std::vector<Rgba> out;
     out.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     // The expanded texels re-enter the conversion: Table 3.15 picks L = R, I = R, A = A again.
-    const TexelConverter convert(src.format());
+    const TexelConvertFn convert = texel_convert_function(src.format());
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) out.push_back(convert(box_2x2(src, i, j)));
     return TextureImage::from_stored(0, w, h, 1, src.format(), std::move(out));
@@ -436,7 +434,7 @@ void Texture::generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1) {
         // Texel i of this level reads texels 2i and 2i + 1 of the one above (clamped).
         x0 = std::min(x0 / 2, w - 1), x1 = std::min((x1 - 1) / 2, w - 1) + 1;
         y0 = std::min(y0 / 2, h - 1), y1 = std::min((y1 - 1) / 2, h - 1) + 1;
-        const TexelConverter convert(src.format());
+        const TexelConvertFn convert = texel_convert_function(src.format());
         row.resize(static_cast<std::size_t>(x1 - x0));
         for (int j = y0; j < y1; ++j) {
             for (int i = x0; i < x1; ++i)
