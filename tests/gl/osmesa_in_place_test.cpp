@@ -56,19 +56,20 @@ TEST(OsMesaInPlace, WhatTheClientWritesIsWhatTheNextDrawBlendsWith) {
         buf[i + 0] = 200, buf[i + 1] = 100, buf[i + 2] = 0, buf[i + 3] = 255;
     }
     glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE); // destination + (10, 20, 30, 0)
-    glColor4ub(10, 20, 30, 0);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glBlendEquation(GL_FUNC_REVERSE_SUBTRACT); // destination - (10, 20, 30, 5): order matters
+    glColor4ub(10, 20, 30, 5);
     glRecti(-1, -1, 1, 1);
     glFinish();
     for (std::size_t i = 0; i < buf.size(); i += 4) {
-        EXPECT_EQ(buf[i + 0], 210);
-        EXPECT_EQ(buf[i + 1], 120);
-        EXPECT_EQ(buf[i + 2], 30);
-        EXPECT_EQ(buf[i + 3], 255);
+        EXPECT_EQ(buf[i + 0], 190);
+        EXPECT_EQ(buf[i + 1], 80);
+        EXPECT_EQ(buf[i + 2], 0); // 0 - 30 clamps
+        EXPECT_EQ(buf[i + 3], 250);
     }
     std::uint8_t read[4] = {};
     glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, read);
-    EXPECT_EQ(read[0], 210);
+    EXPECT_EQ(read[0], 190);
 }
 
 TEST(OsMesaInPlace, YDownAndRowLengthPlaceTheRowsAndLeaveThePadding) {
