@@ -20,6 +20,11 @@ add_library(candela_warnings INTERFACE)
 target_compile_options(candela_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${CANDELA_WERROR}>:-Werror>)
 
+# No contraction of a * b + c into FMA (GCC contracts by default in C++, also in ISO mode): the
+# SIMD paths compiled for AVX2 / AVX-512 must round every product and sum as the scalar reference
+# compiled for baseline x86-64 does, so that they are bit-identical (docs/numerics.md).
+add_compile_options(-ffp-contract=off)
+
 if(CANDELA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)

@@ -2,6 +2,7 @@
 
 #include "fragment_pipeline.hpp"
 #include "fragment_program.hpp"
+#include "span_kernel.hpp"
 
 #include <array>
 
@@ -11,8 +12,9 @@ namespace {
 
 template <ShadeModel S, DepthMode D, CompareFunc F, bool Sum>
 Routines make() {
-    constexpr QuadFn p = &process_quad<S, D, F, Sum>;
-    return {&raster_triangle<p>, &raster_line, &raster_point, p};
+    // Triangles by the SIMD span kernel (span_kernel.hpp); lines and points by quads.
+    return {&raster_triangle_fast<S, D, F, Sum>, &raster_line, &raster_point,
+            &process_quad<S, D, F, Sum>};
 }
 
 template <ShadeModel S, DepthMode D, bool Sum>

@@ -3,7 +3,7 @@
 #include "random_scene.hpp"
 #include "test_util.hpp"
 
-#include <hwy/targets.h>
+#include "every_simd_target.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -64,25 +64,14 @@ TEST(LightBatch, MatchesReferenceOnRandomStates) {
 }
 
 TEST(LightBatch, MatchesReferenceOnEveryCompiledTarget) {
-    // Highway's test mock restricts dispatch to one target at a time (AVX-512, AVX2, SSE4, ...,
-    // and the scalar fallback), so every compiled path is compared, not only the best one here.
-    std::vector<std::string> tried;
-    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
-        hwy::SetSupportedTargetsForTest(target);
-        hwy::GetChosenTarget().DeInit();
-        tried.emplace_back(hwy::TargetName(target));
-        SCOPED_TRACE(tried.back());
+    const auto tried = test::on_every_simd_target([] {
         RandomOptions o;
         o.max_exponent = 1024;
         o.allow_w_zero = true;
         for (unsigned seed = 500; seed < 510; ++seed) run(seed, o, 37);
-    }
-    hwy::SetSupportedTargetsForTest(0);
-    hwy::GetChosenTarget().DeInit();
+    });
     EXPECT_GE(tried.size(), 2u); // at least one SIMD target and the fallback
-    std::string names;
-    for (const auto& t : tried) names += t + " ";
-    RecordProperty("targets", names);
+    RecordProperty("targets", test::target_names(tried));
 }
 
 TEST(LightBatch, MatchesReferenceWithExponentsUpTo1024) {
