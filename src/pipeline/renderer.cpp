@@ -13,6 +13,7 @@
 #include "vertex_stage.hpp"
 #include "viewport.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -43,7 +44,8 @@ struct Renderer::Impl {
     // ARB_occlusion_query: the running count, and one slot per tile for the draw being drawn.
     std::uint64_t samples_passed = 0;
     std::vector<std::uint64_t> tile_samples;
-    std::vector<std::size_t> busy_tiles; // the tiles of one run that have work
+    std::vector<std::size_t> busy_tiles; // the tiles of one run that have work, by owner
+    std::vector<std::size_t> owned_tiles, tile_parts; // scratch: ordering busy_tiles by owner
 };
 
 Renderer::Renderer(RendererOptions options) {
@@ -221,6 +223,24 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             for (std::size_t t = first; t < std::min(first + per_run, bins.tile_count()); ++t)
                 if (!bins.bin(t).empty() && !clip_rect(bins.rect(t), ctx.bounds).empty())
                     busy.push_back(t);
+            // Tiles keep their worker from draw to draw (vertical strips of the screen), so a
+            // tile's pixels stay in one core's caches; a worker done with its strip takes
+            // tiles from the far end of another's. Strips also keep the tiles drawn at the same
+            // time apart: neighbours share the cache lines of their border when rows are not
+            // 64-byte aligned (a client's malloc'ed buffer).
+            const int workers = impl_->pool.size();
+            std::vector<std::size_t>& owned = impl_->owned_tiles;
+            std::vector<std::size_t>& parts = impl_->tile_parts;
+            owned.clear();
+            parts.assign(static_cast<std::size_t>(workers) + 1, 0);
+            const int tiles_x = bins.tiles_x();
+            for (int w = 0; w < workers; ++w) {
+                for (const std::size_t t : busy)
+                    if (tile_owner(static_cast<int>(t) % tiles_x, tiles_x, workers) == w)
+                        owned.push_back(t);
+                parts[static_cast<std::size_t>(w) + 1] = owned.size();
+            }
+            busy.swap(owned);
             const auto draw_tile = [&](std::size_t run_index, int) {
                 const std::size_t tile = busy[run_index];
                 const auto& bin = bins.bin(tile);
@@ -248,7 +268,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             if (bins.box_area() < kMinSharedArea)
                 for (std::size_t i = 0; i < busy.size(); ++i) draw_tile(i, 0);
             else
-                impl_->pool.run(busy.size(), draw_tile);
+                impl_->pool.run_owned(parts, draw_tile);
             if (impl_->on_tile_row)
                 impl_->on_tile_row(static_cast<int>(first / per_run) + 1, bins.tiles_y());
         }
@@ -272,6 +292,36 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb, layouts.vertex);
     assemble(ain, stage);
     flush();
+}
+
+void Renderer::clear(const ClearRequest& request, Framebuffer& target) {
+    const int workers = impl_->pool.size();
+    const int tiles_x = (target.width() + kTileSize - 1) / kTileSize;
+    const ViewportRect box =
+        request.scissor.value_or(ViewportRect{0, 0, target.width(), target.height()});
+    const long long area = static_cast<long long>(std::clamp(box.width, 0, target.width())) *
+                           std::clamp(box.height, 0, target.height());
+    constexpr long long kMinSharedArea = 64 * 1024; // smaller clears are quicker than a wake-up
+    if (workers == 1 || tiles_x < workers || area < kMinSharedArea) return target.clear(request);
+    // Each worker clears the columns of the tiles it draws, so the cleared pixels wait in the
+    // caches of the core that draws over them next. Pixels are independent (a dithered clear
+    // depends on the pixel's own position), so the strips together are the whole clear.
+    std::vector<std::size_t>& parts = impl_->tile_parts; // strip w is worker w's one item
+    parts.resize(static_cast<std::size_t>(workers) + 1);
+    for (std::size_t w = 0; w < parts.size(); ++w) parts[w] = w;
+    impl_->pool.run_owned(parts, [&](std::size_t strip, int) {
+        const auto w = static_cast<int>(strip);
+        const long long x0 =
+            std::max<long long>(box.x, strip_begin(w, tiles_x, workers) * kTileSize);
+        const long long x1 = std::min(
+            {static_cast<long long>(box.x) + box.width, static_cast<long long>(target.width()),
+             static_cast<long long>(strip_begin(w + 1, tiles_x, workers)) * kTileSize});
+        if (x1 <= x0) return;
+        ClearRequest part = request;
+        part.scissor =
+            ViewportRect{static_cast<int>(x0), box.y, static_cast<int>(x1 - x0), box.height};
+        target.clear(part);
+    });
 }
 
 // Pixel rectangles (pixel_rect.cpp) on this renderer's workers.

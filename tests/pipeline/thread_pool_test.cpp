@@ -63,6 +63,56 @@ TEST(ThreadPoolTest, AJobsExceptionReachesTheCaller) {
     EXPECT_EQ(n.load(), 10);
 }
 
+TEST(ThreadPoolTest, OwnedPartsRunEveryIndexOnceAndStartWithTheirWorker) {
+    for (int threads : {1, 2, 3}) {
+        pipeline::ThreadPool pool(threads);
+        for (int round = 0; round < 20; ++round) {
+            // Uneven parts, one empty: the others must take over what a busy worker has left.
+            std::vector<std::size_t> parts{0};
+            for (int w = 0; w < threads; ++w)
+                parts.push_back(parts.back() +
+                                (w == 1 ? 0 : 200u * (static_cast<unsigned>(w) + 1)));
+            std::vector<std::atomic<int>> hits(parts.back());
+            std::vector<std::atomic<int>> first_by(static_cast<std::size_t>(threads));
+            for (auto& f : first_by) f = -1;
+            pool.run_owned(parts, [&](std::size_t i, int worker) {
+                ASSERT_LT(worker, threads);
+                hits[i].fetch_add(1);
+                int none = -1; // the first item each worker takes
+                first_by[static_cast<std::size_t>(worker)].compare_exchange_strong(
+                    none, static_cast<int>(i));
+            });
+            for (auto& h : hits) ASSERT_EQ(h.load(), 1);
+            // A worker with a part of its own starts at the front of it.
+            for (int w = 0; w < threads; ++w) {
+                const int f = first_by[static_cast<std::size_t>(w)].load();
+                const auto own = static_cast<std::size_t>(w);
+                if (f >= 0 && parts[own] < parts[own + 1]) {
+                    EXPECT_EQ(static_cast<std::size_t>(f), parts[own]) << "worker " << w;
+                }
+            }
+        }
+    }
+}
+
+TEST(ThreadPoolTest, OwnedPartsAreChecked) {
+    pipeline::ThreadPool pool(2);
+    const auto nothing = [](std::size_t, int) {};
+    const std::vector<std::size_t> too_few{0, 4}, decreasing{0, 5, 3}, offset{1, 2, 3};
+    EXPECT_THROW(pool.run_owned(too_few, nothing), std::invalid_argument);
+    EXPECT_THROW(pool.run_owned(decreasing, nothing), std::invalid_argument);
+    EXPECT_THROW(pool.run_owned(offset, nothing), std::invalid_argument);
+    const std::vector<std::size_t> parts{0, 50, 100};
+    EXPECT_THROW(pool.run_owned(parts,
+                                [](std::size_t i, int) {
+                                    if (i == 70) throw std::runtime_error("job 70");
+                                }),
+                 std::runtime_error);
+    std::atomic<int> n{0};
+    pool.run_owned(parts, [&](std::size_t, int) { n.fetch_add(1); });
+    EXPECT_EQ(n.load(), 100);
+}
+
 #ifdef CANDELA_COUNT_ALLOCATIONS
 TEST(SteadyState, RepeatedDrawsAllocateNothing) {
     Renderer r(RendererOptions{2});
