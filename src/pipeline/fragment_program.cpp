@@ -299,6 +299,30 @@ void push(FragmentProgram& p, QuadFn f) {
     p.stages[static_cast<std::size_t>(p.stage_count++)] = f;
 }
 
+// Whether the chain is one the textured span kernel draws (FragmentProgram::textured_span).
+bool textured_span_covers(const FragmentProgram& p, const StateKey& key) {
+    if (p.active_count != 1 || !p.active[0].sampler.prepared() || !p.fast_env.modulates_one())
+        return false;
+    const FastSampler::Prepared sp = p.active[0].sampler.prepared_state();
+    const int last = uses_mipmaps(sp.min_filter) ? sp.q : sp.base;
+    for (int k = sp.base; k <= last; ++k) { // repeat wraps by masks: power-of-two sizes
+        const FastSampler::Level& l = (*sp.levels)[static_cast<std::size_t>(k)];
+        if ((sp.repeat_s && l.mask_w < 0) || (sp.repeat_t && l.mask_h < 0)) return false;
+    }
+    const auto shade = static_cast<ShadeModel>(key.shade);
+    if (shade == ShadeModel::Phong || key.color_sum) return false;
+    if (p.depth_on && p.depth_max == kDepth32FMax) return false;
+    int i = 0;
+    if (p.depth_on &&
+        p.stages[static_cast<std::size_t>(i++)] != depth_stage_fn(p.depth_func, p.depth_write))
+        return false;
+    return p.stage_count == i + 3 &&
+           p.stages[static_cast<std::size_t>(i)] == shade_fn(shade, false) &&
+           p.stages[static_cast<std::size_t>(i + 1)] == &texture_stage &&
+           p.stages[static_cast<std::size_t>(i + 2)] == &store_rgba8<StoreMode::Replace> &&
+           p.mask.all() && !p.dither;
+}
+
 } // namespace
 
 void push_stage(FragmentProgram& p, QuadFn f) {
@@ -429,6 +453,7 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
         }
     }
     if (state.count_samples) push(p, &count_samples_stage); // ARB_occlusion_query
+    p.textured_span = textured_span_covers(p, key);
     return p;
 }
 

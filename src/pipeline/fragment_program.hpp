@@ -67,6 +67,10 @@ struct FragmentProgram {
 
     int stage_count = 0;
     std::array<QuadFn, kMaxFragmentStages> stages{};
+    // The chain is [depth test] -> flat or smooth shading -> one unit's 2D texture, prepared
+    // (FastSampler, power-of-two levels where it repeats) and MODULATE -> the RGBA8 store: the
+    // textured span kernel draws its triangles (textured_span_kernel.hpp).
+    bool textured_span = false;
 };
 
 struct FragmentOptions {

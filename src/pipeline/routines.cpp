@@ -3,6 +3,7 @@
 #include "fragment_pipeline.hpp"
 #include "fragment_program.hpp"
 #include "span_kernel.hpp"
+#include "textured_span_kernel.hpp"
 
 #include <array>
 
@@ -57,7 +58,7 @@ Routines by_sum(const StateKey& key) {
 
 Routines select_routines(const StateKey& key) {
     if (key.fragment_ops) // the general stage chain, built per draw (fragment_program.hpp)
-        return {&raster_triangle<&process_chain>, &raster_line, &raster_point, &process_chain};
+        return {&raster_triangle_chain, &raster_line, &raster_point, &process_chain};
     switch (static_cast<ShadeModel>(key.shade)) {
     case ShadeModel::Flat:
         return by_sum<ShadeModel::Flat>(key);

@@ -17,6 +17,8 @@
 #include <hwy/foreach_target.h> // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "pipeline/span_simd-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace candela::pipeline {
 namespace HWY_NAMESPACE {
@@ -29,69 +31,6 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& r, const DrawConte
     reference(t, r, ctx, q);
 }
 #else
-using DF = hn::ScalableTag<float>;
-using DI = hn::RebindToSigned<DF>;
-using DU = hn::RebindToUnsigned<DF>;
-using DH = hn::Half<DF>;                  // floats of one half
-using DD = hn::Repartition<double, DF>;   // doubles of one half
-using DIH = hn::Rebind<std::int32_t, DD>; // int32 of one half
-using VF = hn::Vec<DF>;
-using VI = hn::Vec<DI>;
-using VD = hn::Vec<DD>;
-using MI = hn::Mask<DI>;
-
-HWY_INLINE VF Clamp01(DF d, VF v) { // candela::clamp01: NaN and v <= 0 give 0
-    return hn::IfThenElse(hn::Gt(v, hn::Zero(d)), hn::Min(v, hn::Set(d, 1.0f)), hn::Zero(d));
-}
-
-HWY_INLINE VD Unorm8Half(DD dd, VD c) {
-    return hn::Add(hn::Mul(c, hn::Set(dd, 255.0)), hn::Set(dd, 0.5));
-}
-
-// unorm8_round of every lane, as int32 codes 0..255.
-HWY_INLINE VI Unorm8(VF v) {
-    const DF df;
-    const DH dh;
-    const DD dd;
-    const DIH dih;
-    const DI di;
-    const VF c = Clamp01(df, v);
-    const VD lo = Unorm8Half(dd, hn::PromoteTo(dd, hn::LowerHalf(dh, c)));
-    const VD hi = Unorm8Half(dd, hn::PromoteTo(dd, hn::UpperHalf(dh, c)));
-    return hn::Combine(di, hn::DemoteTo(dih, hi), hn::DemoteTo(dih, lo));
-}
-
-// depth_to_fixed(z, kDepthMax) of one half.
-HWY_INLINE VD DepthFixedHalf(DD dd, VD z) {
-    const VD max = hn::Set(dd, static_cast<double>(kDepthMax));
-    const auto inside = hn::And(hn::Gt(z, hn::Zero(dd)), hn::Lt(z, hn::Set(dd, 1.0)));
-    const VD fixed = hn::Add(hn::Mul(hn::IfThenElseZero(inside, z), max), hn::Set(dd, 0.5));
-    return hn::IfThenElse(hn::Ge(z, hn::Set(dd, 1.0)), max, fixed);
-}
-
-// compare(f, z, stored) on 24-bit depths (signed lanes hold them exactly).
-HWY_INLINE MI DepthPasses(CompareFunc f, VI z, VI stored) {
-    const DI di;
-    switch (f) {
-    case CompareFunc::Never:
-        return hn::FirstN(di, 0);
-    case CompareFunc::Less:
-        return hn::Lt(z, stored);
-    case CompareFunc::Equal:
-        return hn::Eq(z, stored);
-    case CompareFunc::LessEqual:
-        return hn::Not(hn::Gt(z, stored));
-    case CompareFunc::Greater:
-        return hn::Gt(z, stored);
-    case CompareFunc::NotEqual:
-        return hn::Ne(z, stored);
-    case CompareFunc::GreaterEqual:
-        return hn::Not(hn::Lt(z, stored));
-    case CompareFunc::Always:
-        break;
-    }
-    return hn::Eq(z, z);
-}
 
 // The eight colour channels a draw reads: primary r, g, b, a, then secondary r, g, b (its
 // alpha is not summed), each interpolated or flat.
@@ -133,21 +72,11 @@ std::uint32_t flat_pixel(const TriangleSetup& t, const DrawContext& ctx, const C
 HWY_INLINE VI ShadeStep(const TriangleSetup& t, const DrawContext& ctx, const Channels& ch,
                         VD fx_lo, VD fx_hi, float gy) {
     const DF df;
-    const DH dh;
-    const VF gx = hn::Combine(df, hn::DemoteTo(dh, fx_hi), hn::DemoteTo(dh, fx_lo));
-    const VF w = hn::Add(hn::Add(hn::Set(df, t.w0), hn::Mul(hn::Set(df, t.dwdx), gx)),
-                         hn::Set(df, t.dwdy * gy));
-    const VF rw = hn::Div(hn::Set(df, 1.0f), w);
+    const VF gx = PlaneX(fx_lo, fx_hi);
+    const VF rw = InverseW(t, gx, gy);
     VF v[7];
     for (int c = 0; c < ch.count; ++c) {
-        const int a = ch.attr[c];
-        if (!ch.interpolated[c]) {
-            v[c] = hn::Set(df, t.flat[a]);
-        } else {
-            const float* p = t.plane[a];
-            const VF base = hn::Add(hn::Set(df, p[0]), hn::Mul(hn::Set(df, p[1]), gx));
-            v[c] = hn::Mul(hn::Add(base, hn::Set(df, p[2] * gy)), rw);
-        }
+        v[c] = Attribute(t, ctx.raster.interp, ch.attr[c], gx, gy, rw);
         if (!ctx.clamp_vertex_color && ctx.clamp_fragment_color) v[c] = Clamp01(df, v[c]);
     }
     if (ch.count == 7)
@@ -155,9 +84,7 @@ HWY_INLINE VI ShadeStep(const TriangleSetup& t, const DrawContext& ctx, const Ch
             v[c] = hn::Add(v[c], v[4 + c]);
             if (ctx.clamp_fragment_color) v[c] = Clamp01(df, v[c]);
         }
-    const VI r = Unorm8(v[0]), g = Unorm8(v[1]), b = Unorm8(v[2]), al = Unorm8(v[3]);
-    return hn::Or(hn::Or(r, hn::ShiftLeft<8>(g)),
-                  hn::Or(hn::ShiftLeft<16>(b), hn::ShiftLeft<24>(al)));
+    return PackRgba8(Unorm8(v[0]), Unorm8(v[1]), Unorm8(v[2]), Unorm8(v[3]));
 }
 
 void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawContext& ctx,
@@ -167,7 +94,6 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
     const DI di;
     const DU du;
     const DD dd;
-    const DIH dih;
     const int lanes = static_cast<int>(hn::Lanes(di));
     const int half = lanes / 2;
     Framebuffer& fb = *ctx.target;
@@ -184,7 +110,7 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
         const float gy = static_cast<float>(fy);
         const double zy = t.dzdy * fy;
         std::uint32_t* depth_row = depth ? fb.depth_row(y) : nullptr;
-        auto* color_row = reinterpret_cast<std::uint32_t*>(fb.color_row(y));
+        Rgba8* color_row = fb.color_row(y);
         for (int x = span.x0; x < span.x1; x += lanes) {
             // A step keeps inside the tile (its loads and blended stores touch only this
             // worker's pixels): the last one moves back, masking what the one before drew.
@@ -201,22 +127,13 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
             const VD fx_lo = hn::Sub(hn::Iota(dd, start + 0.5), hn::Set(dd, t.ox));
             const VD fx_hi = hn::Sub(hn::Iota(dd, start + half + 0.5), hn::Set(dd, t.ox));
             if (depth) {
-                const VD z0 = hn::Set(dd, t.z0), dzdx = hn::Set(dd, t.dzdx), zyv = hn::Set(dd, zy);
-                const VD z_lo = hn::Add(hn::Add(z0, hn::Mul(dzdx, fx_lo)), zyv);
-                const VD z_hi = hn::Add(hn::Add(z0, hn::Mul(dzdx, fx_hi)), zyv);
-                const VI z = hn::Combine(di, hn::DemoteTo(dih, DepthFixedHalf(dd, z_hi)),
-                                         hn::DemoteTo(dih, DepthFixedHalf(dd, z_lo)));
-                const VI stored = hn::BitCast(di, hn::LoadU(du, depth_row + start));
-                live = hn::And(live, DepthPasses(key.func, z, stored));
-                if (depth_write)
-                    hn::BlendedStore(hn::BitCast(du, z), hn::RebindMask(du, live), du,
-                                     depth_row + start);
+                live = DepthStep(t, zy, fx_lo, fx_hi, static_cast<double>(kDepthMax), key.func,
+                                 depth_write, live, depth_row + start);
                 if (hn::AllFalse(di, live)) continue;
             }
             const VI pixels = flat ? hn::Set(di, static_cast<std::int32_t>(flat_value))
                                    : ShadeStep(t, ctx, ch, fx_lo, fx_hi, gy);
-            hn::BlendedStore(hn::BitCast(du, pixels), hn::RebindMask(du, live), du,
-                             color_row + start);
+            StorePixels(pixels, live, color_row + start);
         }
     }
 }

@@ -23,6 +23,8 @@ class FastTexEnv {
     explicit FastTexEnv(std::span<const ResolvedTexUnit> units);
 
     bool prepared() const { return prepared_; }
+    /// One unit, RGB and alpha TEXTURE * PREVIOUS (saturated): apply() is that product.
+    bool modulates_one() const { return prepared_ && modulate_one_; }
 
     /// The chain's result for unit texels `texels` (indexed by unit) and the primary colour.
     /// Only valid when prepared().

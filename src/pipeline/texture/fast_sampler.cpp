@@ -184,6 +184,8 @@ FastSampler::FastSampler(const Texture& texture, float unit_bias)
     mag_is_min_ = (min_filter_ == MinFilter::Linear && mag_linear_) ||
                   (min_filter_ == MinFilter::Nearest && !mag_linear_);
     const bool rs = p.wrap_s == WrapMode::Repeat, rt = p.wrap_t == WrapMode::Repeat;
+    repeat_s_ = rs;
+    repeat_t_ = rt;
     fn_ = rs ? (rt ? &prepared_quad<true, true> : &prepared_quad<true, false>)
              : (rt ? &prepared_quad<false, true> : &prepared_quad<false, false>);
 }

@@ -43,6 +43,22 @@ class FastSampler {
         int mask_w = -1, mask_h = -1; // size - 1 for a power-of-two size, else -1
     };
 
+    /// What the prepared path decided for the draw, for samplers that repeat its arithmetic
+    /// lane by lane (textured_span_kernel.cpp). Valid when prepared().
+    struct Prepared {
+        const std::array<Level, Texture::kMaxLevels>* levels = nullptr;
+        double base_w = 0, base_h = 0;
+        float bias = 0, min_lod = 0, max_lod = 0, switch_over = 0;
+        int base = 0, q = 0;
+        MinFilter min_filter = MinFilter::Nearest;
+        bool mag_linear = false, mag_is_min = false;
+        bool repeat_s = false, repeat_t = false; // else CLAMP_TO_EDGE
+    };
+    Prepared prepared_state() const {
+        return {&levels_, base_w_, base_h_,     bias_,       min_lod_,    max_lod_,  switch_over_,
+                base_,    q_,      min_filter_, mag_linear_, mag_is_min_, repeat_s_, repeat_t_};
+    }
+
   private:
     using QuadFn = void (*)(const FastSampler&, const Vec3 (&)[4], unsigned, Rgba (&)[4]);
     static void reference_quad(const FastSampler& s, const Vec3 (&str)[4], unsigned mask,
@@ -66,6 +82,7 @@ class FastSampler {
     MinFilter min_filter_ = MinFilter::Nearest;
     bool mag_linear_ = false;
     bool mag_is_min_ = false; // no mipmaps and one filter for both: lambda chooses nothing
+    bool repeat_s_ = false, repeat_t_ = false;
 };
 
 } // namespace candela

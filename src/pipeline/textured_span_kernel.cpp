@@ -1,0 +1,372 @@
+// The textured span kernel (textured_span_kernel.hpp). Per lane, in the reference's order:
+//   z, 1/w and the attributes from the planes (span_simd-inl.h); (s, t) = (s * 1/q, t * 1/q);
+//   [depth test]; per quad the lengths hypot(ds * w, dt * h) of its row and column differences
+//   and lambda = float(log2(max(row, column))) (scalar libm, as FastSampler::prepared_quad);
+//   final_lod and the level / filter choice (fast_sampler.cpp at_lambda, in float where the
+//   double of the reference is exact); each level: u = double(s) * w (- 0.5), floor, frac in
+//   double to float, wrap; texels gathered and lerped a + f * (b - a); MODULATE saturated; the
+//   RGBA8 rounding of store_rgba8.
+#include "textured_span_kernel.hpp"
+
+#include "fragment_program.hpp"
+#include "triangle_span.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "pipeline/textured_span_kernel.cpp"
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "pipeline/span_simd-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace candela::pipeline {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+#if HWY_TARGET == HWY_SCALAR
+void RasterTexturedImpl(const TriangleSetup& t, const PixelRect& r, const DrawContext& ctx,
+                        FragmentQuad& q, TriangleFn reference) {
+    reference(t, r, ctx, q);
+}
+#else
+
+struct Texel {
+    VF r, g, b, a;
+};
+
+HWY_INLINE Texel Lerp(const Texel& a, const Texel& b, VF f) { // a + f * (b - a) per channel
+    return {
+        hn::Add(a.r, hn::Mul(f, hn::Sub(b.r, a.r))), hn::Add(a.g, hn::Mul(f, hn::Sub(b.g, a.g))),
+        hn::Add(a.b, hn::Mul(f, hn::Sub(b.b, a.b))), hn::Add(a.a, hn::Mul(f, hn::Sub(b.a, a.a)))};
+}
+
+HWY_INLINE Texel Select(MF m, const Texel& yes, const Texel& no) {
+    return {hn::IfThenElse(m, yes.r, no.r), hn::IfThenElse(m, yes.g, no.g),
+            hn::IfThenElse(m, yes.b, no.b), hn::IfThenElse(m, yes.a, no.a)};
+}
+
+HWY_INLINE Texel Fetch(const FastSampler::Level& img, VI i, VI j) {
+    const DF df;
+    const DI di;
+    const auto* base = reinterpret_cast<const float*>(img.texels);
+    const VI at = hn::ShiftLeft<2>(hn::Add(hn::Mul(j, hn::Set(di, img.width)), i));
+    return {hn::GatherIndex(df, base, at), hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 1))),
+            hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 2))),
+            hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 3)))};
+}
+
+// coordinate(s) * size (- 0.5 for LINEAR) in double, its floor as integers and, for LINEAR, the
+// fraction float(u - floor(u)) (linear_axis / nearest_axis).
+HWY_INLINE VI AxisFloor(VF coord, int size, bool linear, VF* frac) {
+    const DD dd;
+    const DF df;
+    const VF c = hn::IfThenElseZero(hn::Lt(hn::Abs(coord), hn::Set(df, HUGE_VALF)), coord);
+    VD lo = hn::Mul(LowerToDouble(c), hn::Set(dd, static_cast<double>(size)));
+    VD hi = hn::Mul(UpperToDouble(c), hn::Set(dd, static_cast<double>(size)));
+    if (linear) {
+        lo = hn::Sub(lo, hn::Set(dd, 0.5));
+        hi = hn::Sub(hi, hn::Set(dd, 0.5));
+    }
+    const VD flo = hn::Floor(lo), fhi = hn::Floor(hi);
+    if (frac) *frac = ToFloat(hn::Sub(lo, flo), hn::Sub(hi, fhi));
+    return ToInt(flo, fhi);
+}
+
+HWY_INLINE VI Wrap(VI k, int size, int mask, bool repeat) {
+    const DI di;
+    if (repeat) return hn::And(k, hn::Set(di, mask));
+    return hn::Min(hn::Max(k, hn::Zero(di)), hn::Set(di, size - 1));
+}
+
+// One level, one filter (level_lanes).
+HWY_INLINE Texel SampleLevel(const FastSampler::Level& img, bool linear, bool repeat_s,
+                             bool repeat_t, VF s, VF t) {
+    const DI di;
+    if (!linear) {
+        const VI i = Wrap(AxisFloor(s, img.width, false, nullptr), img.width, img.mask_w, repeat_s);
+        const VI j =
+            Wrap(AxisFloor(t, img.height, false, nullptr), img.height, img.mask_h, repeat_t);
+        return Fetch(img, i, j);
+    }
+    VF alpha, beta;
+    const VI ks = AxisFloor(s, img.width, true, &alpha);
+    const VI kt = AxisFloor(t, img.height, true, &beta);
+    const VI one = hn::Set(di, 1);
+    const VI i0 = Wrap(ks, img.width, img.mask_w, repeat_s);
+    const VI i1 = repeat_s ? hn::And(hn::Add(i0, one), hn::Set(di, img.mask_w))
+                           : Wrap(hn::Add(ks, one), img.width, img.mask_w, false);
+    const VI j0 = Wrap(kt, img.height, img.mask_h, repeat_t);
+    const VI j1 = repeat_t ? hn::And(hn::Add(j0, one), hn::Set(di, img.mask_h))
+                           : Wrap(hn::Add(kt, one), img.height, img.mask_h, false);
+    const Texel bottom = Lerp(Fetch(img, i0, j0), Fetch(img, i1, j0), alpha);
+    const Texel top = Lerp(Fetch(img, i0, j1), Fetch(img, i1, j1), alpha);
+    return Lerp(bottom, top, beta);
+}
+
+// The lanes of `want` sampled at their level (`level`), each with its filter (`linear`): one
+// pass per level and filter present.
+HWY_INLINE Texel SampleLevels(const FastSampler::Prepared& sp, MI want, VI level, MI linear, VF s,
+                              VF t, Texel out) {
+    const DI di;
+    const DF df;
+    while (!hn::AllFalse(di, want)) {
+        const int l =
+            hn::GetLane(hn::MinOfLanes(di, hn::IfThenElse(want, level, hn::Set(di, 1 << 30))));
+        const MI at = hn::And(want, hn::Eq(level, hn::Set(di, l)));
+        const FastSampler::Level& img = (*sp.levels)[static_cast<std::size_t>(l)];
+        const MI lin = hn::And(at, linear), near = hn::AndNot(linear, at);
+        if (!hn::AllFalse(di, lin))
+            out = Select(hn::RebindMask(df, lin),
+                         SampleLevel(img, true, sp.repeat_s, sp.repeat_t, s, t), out);
+        if (!hn::AllFalse(di, near))
+            out = Select(hn::RebindMask(df, near),
+                         SampleLevel(img, false, sp.repeat_s, sp.repeat_t, s, t), out);
+        want = hn::AndNot(at, want);
+    }
+    return out;
+}
+
+// at_lambda for the live lanes of one row.
+HWY_INLINE Texel AtLambda(const FastSampler::Prepared& sp, MI live, VF lambda_base, VF s, VF t) {
+    const DF df;
+    const DI di;
+    const MI all = live;
+    if (sp.mag_is_min) {
+        const Texel zero{hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+        return SampleLevels(sp, all, hn::Set(di, sp.base), sp.mag_linear ? all : hn::FirstN(di, 0),
+                            s, t, zero);
+    }
+    // final_lod: NaN to 0, plus the bias, clamped to [min_lod, max_lod] as std::max / std::min.
+    VF lf = hn::IfThenZeroElse(hn::IsNaN(lambda_base), lambda_base);
+    lf = hn::Add(lf, hn::Set(df, sp.bias));
+    lf = hn::IfThenElse(hn::Lt(lf, hn::Set(df, sp.min_lod)), hn::Set(df, sp.min_lod), lf);
+    lf = hn::IfThenElse(hn::Lt(hn::Set(df, sp.max_lod), lf), hn::Set(df, sp.max_lod), lf);
+    const MI mag = hn::RebindMask(di, hn::Le(lf, hn::Set(df, sp.switch_over)));
+    const MI none = hn::FirstN(di, 0);
+    VI level = hn::Set(di, sp.base);
+    MI linear = sp.mag_linear ? mag : none; // the mag lanes' filter; the others' below
+    MI two = none;                          // lanes that lerp level and level + 1
+    VF frac = hn::Zero(df);
+    const float span = static_cast<float>(sp.q - sp.base); // q - base, exact
+    switch (sp.min_filter) {
+    case MinFilter::Nearest:
+        break;
+    case MinFilter::Linear:
+        linear = hn::Or(linear, hn::AndNot(mag, all));
+        break;
+    case MinFilter::NearestMipmapNearest:
+    case MinFilter::LinearMipmapNearest: {
+        // d = base if lambda <= 1/2; base + ceil(lambda + 1/2) - 1 = base + ceil(lambda - 1/2)
+        // while base + lambda <= q + 1/2; q beyond (lambda - 1/2 is exact in float there).
+        const VF half = hn::Set(df, 0.5f);
+        const VI near_level =
+            hn::Add(hn::Set(di, sp.base), hn::ConvertTo(di, hn::Ceil(hn::Sub(lf, half))));
+        VI d = hn::IfThenElse(hn::RebindMask(di, hn::Le(lf, hn::Add(hn::Set(df, span), half))),
+                              near_level, hn::Set(di, sp.q));
+        d = hn::IfThenElse(hn::RebindMask(di, hn::Le(lf, half)), hn::Set(di, sp.base), d);
+        level = hn::IfThenElse(mag, level, d);
+        if (sp.min_filter == MinFilter::LinearMipmapNearest)
+            linear = hn::Or(linear, hn::AndNot(mag, all));
+        break;
+    }
+    case MinFilter::NearestMipmapLinear:
+    case MinFilter::LinearMipmapLinear: {
+        // base + lambda >= q: level q alone; else floor(lambda) and the next, weight
+        // lambda - floor(lambda) (exact in float).
+        const MI at_q = hn::RebindMask(di, hn::Ge(lf, hn::Set(df, span)));
+        const VF fl = hn::Floor(lf);
+        const VI d1 = hn::Add(hn::Set(di, sp.base), hn::ConvertTo(di, fl));
+        level = hn::IfThenElse(mag, level, hn::IfThenElse(at_q, hn::Set(di, sp.q), d1));
+        two = hn::AndNot(hn::Or(mag, at_q), all);
+        frac = hn::Sub(lf, fl);
+        if (sp.min_filter == MinFilter::LinearMipmapLinear)
+            linear = hn::Or(linear, hn::AndNot(mag, all));
+        break;
+    }
+    }
+    const Texel zero{hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+    const Texel first = SampleLevels(sp, all, level, linear, s, t, zero);
+    if (hn::AllFalse(di, two)) return first;
+    const Texel second = SampleLevels(sp, two, hn::Add(level, hn::Set(di, 1)), linear, s, t, zero);
+    return Select(hn::RebindMask(df, two), Lerp(first, second, frac), first);
+}
+
+// One pixel row of a step: where it is, what it covers, its texture coordinates.
+struct Row {
+    bool active = false; // inside the triangle's rectangle (its memory may be touched)
+    int y = 0;
+    float gy = 0;
+    double zy = 0;
+    MI live;
+    VF rw, s, t;
+};
+
+void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const DrawContext& ctx,
+                        FragmentQuad& q, TriangleFn reference) {
+    const PixelRect r = clip_rect(tri.box, tile);
+    if (r.empty()) return;
+    const DF df;
+    const DI di;
+    const DD dd;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const FragmentProgram& p = *ctx.program;
+    const ActiveTexture& unit = p.active[0];
+    const FastSampler::Prepared sp = unit.sampler.prepared_state();
+    const RasterLayout& lay = ctx.raster;
+    const int interp = lay.interp;
+    const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
+    const auto depth_max = static_cast<double>(p.depth_max);
+    alignas(64) float lambda[2][64];
+    alignas(64) float dsx[2][64], dtx[2][64], dsy[64], dty[64];
+
+    for (int y = r.y0 & ~1; y < r.y1; y += 2) {
+        PixelSpan spans[2];
+        for (int j = 0; j < 2; ++j)
+            if (y + j >= r.y0 && y + j < r.y1) spans[j] = triangle_row_span(tri, y + j, r.x0, r.x1);
+        if (spans[0].empty() && spans[1].empty()) continue;
+        const int x_begin = (spans[0].empty()   ? spans[1].x0
+                             : spans[1].empty() ? spans[0].x0
+                                                : std::min(spans[0].x0, spans[1].x0)) &
+                            ~1;
+        const int x_end =
+            std::max(spans[0].empty() ? 0 : spans[0].x1, spans[1].empty() ? 0 : spans[1].x1);
+        for (int x = x_begin; x < x_end; x += lanes) {
+            // Steps are whole quads inside the tile (their loads and blended stores touch only
+            // this worker's pixels); the last moves back, masking what the one before drew.
+            int start = x;
+            if (start + lanes > tile.x1) start = tile.x1 - lanes;
+            if (start < tile.x0 || (start & 1)) { // no whole-quad step fits: the reference
+                reference(tri, clip_rect(PixelRect{x, y, x + lanes, y + 2}, r), ctx, q);
+                continue;
+            }
+            const VI px = hn::Iota(di, start);
+            const VD fx_lo = hn::Sub(hn::Iota(dd, start + 0.5), hn::Set(dd, tri.ox));
+            const VD fx_hi = hn::Sub(hn::Iota(dd, start + lanes / 2 + 0.5), hn::Set(dd, tri.ox));
+            const VF gx = PlaneX(fx_lo, fx_hi);
+            Row rows[2];
+            bool too_large = false;
+            for (int j = 0; j < 2; ++j) {
+                Row& row = rows[j];
+                row.y = y + j;
+                row.active = row.y >= r.y0 && row.y < r.y1;
+                const double fy = row.y + 0.5 - tri.oy;
+                row.gy = static_cast<float>(fy);
+                row.zy = tri.dzdy * fy;
+                row.rw = InverseW(tri, gx, row.gy);
+                const VF inv = hn::Div(hn::Set(df, 1.0f),
+                                       Attribute(tri, interp, unit.attr + 3, gx, row.gy, row.rw));
+                row.s = hn::Mul(Attribute(tri, interp, unit.attr, gx, row.gy, row.rw), inv);
+                row.t = hn::Mul(Attribute(tri, interp, unit.attr + 1, gx, row.gy, row.rw), inv);
+                const PixelSpan& sp_row = spans[j];
+                row.live = sp_row.empty()
+                               ? hn::FirstN(di, 0)
+                               : hn::And(hn::Gt(px, hn::Set(di, std::max(x, sp_row.x0) - 1)),
+                                         hn::Lt(px, hn::Set(di, sp_row.x1)));
+                // Texel indices are 32-bit here: a live coordinate this large takes the
+                // reference (non-finite ones are 0 there, as here).
+                const VF limit = hn::Set(df, 65536.0f);
+                const auto large = [&](VF c) {
+                    const VF a = hn::Abs(c);
+                    return hn::And(hn::Lt(a, hn::Set(df, HUGE_VALF)), hn::Not(hn::Lt(a, limit)));
+                };
+                const MF big = hn::Or(large(row.s), large(row.t));
+                too_large |= !hn::AllFalse(di, hn::And(row.live, hn::RebindMask(di, big)));
+            }
+            if (too_large) {
+                reference(tri, clip_rect(PixelRect{x, y, start + lanes, y + 2}, r), ctx, q);
+                continue;
+            }
+            if (p.depth_on)
+                for (Row& row : rows)
+                    if (row.active && !hn::AllFalse(di, row.live))
+                        row.live = DepthStep(tri, row.zy, fx_lo, fx_hi, depth_max, p.depth_func,
+                                             p.depth_write, row.live,
+                                             ctx.target->depth_row(row.y) + start);
+            if (hn::AllFalse(di, hn::Or(rows[0].live, rows[1].live))) continue;
+
+            if (!sp.mag_is_min) {
+                // Lane differences: a quad's row difference is odd lane - even lane, its column
+                // difference is the upper row - the lower one.
+                for (int j = 0; j < 2; ++j) {
+                    hn::Store(hn::Sub(hn::DupOdd(rows[j].s), hn::DupEven(rows[j].s)), df, dsx[j]);
+                    hn::Store(hn::Sub(hn::DupOdd(rows[j].t), hn::DupEven(rows[j].t)), df, dtx[j]);
+                }
+                hn::Store(hn::Sub(rows[1].s, rows[0].s), df, dsy);
+                hn::Store(hn::Sub(rows[1].t, rows[0].t), df, dty);
+                alignas(64) std::int32_t live_lanes[2][64];
+                for (int j = 0; j < 2; ++j)
+                    hn::Store(hn::VecFromMask(di, rows[j].live), di, live_lanes[j]);
+                const auto length = [&sp](float ds, float dt) {
+                    return std::hypot(ds * sp.base_w, dt * sp.base_h);
+                };
+                for (int l = 0; l < lanes; l += 2) {
+                    if (!(live_lanes[0][l] | live_lanes[0][l + 1] | live_lanes[1][l] |
+                          live_lanes[1][l + 1]))
+                        continue;
+                    const double row_len[2] = {length(dsx[0][l], dtx[0][l]),
+                                               length(dsx[1][l], dtx[1][l])};
+                    const double column[2] = {length(dsy[l], dty[l]),
+                                              length(dsy[l + 1], dty[l + 1])};
+                    double last_rho = std::numeric_limits<double>::quiet_NaN();
+                    float last_lambda = 0.0f;
+                    for (int k = 0; k < 4; ++k) {
+                        const double rho = std::max(row_len[k >> 1], column[k & 1]);
+                        if (!(rho == last_rho)) {
+                            last_rho = rho;
+                            last_lambda = static_cast<float>(std::log2(rho));
+                        }
+                        lambda[k >> 1][l + (k & 1)] = last_lambda;
+                    }
+                }
+            }
+            for (int j = 0; j < 2; ++j) {
+                Row& row = rows[j];
+                if (!row.active || hn::AllFalse(di, row.live)) continue;
+                const VF lam = sp.mag_is_min ? hn::Zero(df) : hn::Load(df, lambda[j]);
+                const Texel tex = AtLambda(sp, row.live, lam, row.s, row.t);
+                VF c[4];
+                for (int k = 0; k < 4; ++k) {
+                    c[k] = Attribute(tri, interp, lay.primary + k, gx, row.gy, row.rw);
+                    if (clamp_colors) c[k] = Clamp01(df, c[k]);
+                }
+                // FastTexEnv's one-unit MODULATE, saturated; then store_rgba8's rounding.
+                const VI pixels = PackRgba8(Unorm8(Clamp01(df, hn::Mul(tex.r, c[0]))),
+                                            Unorm8(Clamp01(df, hn::Mul(tex.g, c[1]))),
+                                            Unorm8(Clamp01(df, hn::Mul(tex.b, c[2]))),
+                                            Unorm8(Clamp01(df, hn::Mul(tex.a, c[3]))));
+                StorePixels(pixels, row.live, ctx.target->color_row(row.y) + start);
+            }
+        }
+    }
+}
+#endif
+
+} // namespace HWY_NAMESPACE
+} // namespace candela::pipeline
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace candela::pipeline {
+
+HWY_EXPORT(RasterTexturedImpl);
+
+void raster_triangle_textured(const TriangleSetup& t, const PixelRect& tile, const DrawContext& ctx,
+                              FragmentQuad& q, TriangleFn reference) {
+    HWY_DYNAMIC_DISPATCH(RasterTexturedImpl)(t, tile, ctx, q, reference);
+}
+
+void raster_triangle_chain(const TriangleSetup& t, const PixelRect& tile, const DrawContext& ctx,
+                           FragmentQuad& q) {
+    constexpr TriangleFn reference = &raster_triangle<&process_chain>;
+    if (ctx.program && ctx.program->textured_span && !ctx.polygon_stipple)
+        return raster_triangle_textured(t, tile, ctx, q, reference);
+    reference(t, tile, ctx, q);
+}
+
+} // namespace candela::pipeline
+#endif

@@ -1,0 +1,217 @@
+// The textured span kernel against the quad chain it replaces: random mipmapped textures (power
+// of two to repeat, any size to clamp), every filter pair, LOD bias and clamps, random
+// perspective triangles with texture coordinates from tiny to beyond the kernel's 32-bit range
+// (those steps take the reference), depth tests on 16- and 24-bit buffers of random contents,
+// flat and smooth colours. Colour and depth planes must be memcmp-identical, on every compiled
+// Highway target.
+#include "every_simd_target.hpp"
+#include "pipeline/fragment_program.hpp"
+#include "pipeline/setup.hpp"
+#include "pipeline/textured_span_kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace candela::pipeline {
+namespace {
+
+constexpr TextureFormat kRgba8{BaseFormat::Rgba, TexelPrecision::Bits8};
+
+struct Random {
+    std::mt19937 rng;
+    explicit Random(unsigned seed) : rng(seed) {}
+    float uniform(float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); }
+    int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); }
+};
+
+std::shared_ptr<Texture> random_texture(Random& r, bool pot) {
+    const int w = pot ? 1 << r.pick(8) : 1 + r.pick(70);
+    const int h = pot ? 1 << r.pick(8) : 1 + r.pick(70);
+    std::vector<Rgba> texels;
+    for (int i = 0; i < w * h; ++i)
+        texels.push_back(
+            {static_cast<float>(r.pick(256)) / 255.0f, static_cast<float>(r.pick(256)) / 255.0f,
+             static_cast<float>(r.pick(256)) / 255.0f, static_cast<float>(r.pick(256)) / 255.0f});
+    auto t = std::make_shared<Texture>(TextureTarget::Texture2D);
+    t->set_image(0, TextureImage(w, h, kRgba8, texels));
+    t->generate_mipmaps();
+    SamplerParams p;
+    p.min_filter = static_cast<MinFilter>(r.pick(6));
+    p.mag_filter = r.pick(2) ? MagFilter::Linear : MagFilter::Nearest;
+    const WrapMode wraps[2] = {WrapMode::Repeat, WrapMode::ClampToEdge};
+    p.wrap_s = pot ? wraps[r.pick(2)] : WrapMode::ClampToEdge;
+    p.wrap_t = pot ? wraps[r.pick(2)] : WrapMode::ClampToEdge;
+    if (r.pick(3) == 0) p.lod_bias = r.uniform(-2, 2);
+    if (r.pick(4) == 0) {
+        p.min_lod = r.uniform(-1, 2);
+        p.max_lod = p.min_lod + r.uniform(0, 4);
+    }
+    t->set_params(p);
+    return t;
+}
+
+float coordinate(Random& r, float range) {
+    const int k = r.pick(60);
+    if (k == 0) return std::numeric_limits<float>::quiet_NaN();
+    if (k == 1) return r.uniform(-1, 1) * 200000.0f; // beyond the kernel's range: reference
+    return r.uniform(-range, range);
+}
+
+void fill_random(Framebuffer& fb, std::mt19937& rng) {
+    const std::uint32_t max = fb.depth_max();
+    for (int y = 0; y < fb.height(); ++y) {
+        auto* c = reinterpret_cast<std::uint8_t*>(fb.color_row(y));
+        for (int i = 0; i < fb.width() * 4; ++i) c[i] = static_cast<std::uint8_t>(rng());
+        std::uint32_t* d = fb.depth_row(y);
+        for (int x = 0; x < fb.width(); ++x) d[x] = static_cast<std::uint32_t>(rng() % (max + 1));
+    }
+}
+
+std::string first_difference(const Framebuffer& a, const Framebuffer& b) {
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const Rgba8 p = a.color_row(y)[x], q = b.color_row(y)[x];
+            if (std::memcmp(&p, &q, 4) != 0)
+                return "colour at " + std::to_string(x) + "," + std::to_string(y) + ": " +
+                       std::to_string(p.r) + " " + std::to_string(p.g) + " " + std::to_string(p.b) +
+                       " " + std::to_string(p.a) + " vs " + std::to_string(q.r) + " " +
+                       std::to_string(q.g) + " " + std::to_string(q.b) + " " + std::to_string(q.a);
+            if (a.depth(x, y) != b.depth(x, y))
+                return "depth at " + std::to_string(x) + "," + std::to_string(y);
+        }
+    return "";
+}
+
+// One seed: a texture and state, a buffer, triangles drawn by both routines tile by tile.
+// Returns how many draws the kernel covered.
+int run(unsigned seed) {
+    Random r(seed);
+    const bool pot = r.pick(3) != 0;
+    RenderState state;
+    state.texture_units[0].enabled = true;
+    state.fragment.textures[0].texture = random_texture(r, pot);
+    state.fragment.tex_env[0].mode = TexEnvMode::Modulate;
+    if (r.pick(4) == 0) state.fragment.textures[0].lod_bias = r.uniform(-1, 1);
+    state.depth.test_enabled = r.pick(3) != 0;
+    state.depth.func = static_cast<CompareFunc>(r.pick(8));
+    state.depth.write_mask = r.pick(4) != 0;
+    const bool flat = r.pick(3) == 0;
+    state.raster.shade_model = flat ? ShadeModel::Flat : ShadeModel::Smooth;
+    state.clamp_vertex_color = r.pick(4) != 0;
+    const StateKey key = state.key();
+
+    // Raster attributes: texture strq interpolated, then the colour (interpolated or flat).
+    RasterLayout lay;
+    lay.tex[0] = 0;
+    lay.primary = 4;
+    lay.interp = flat ? 4 : 8;
+    lay.flat = flat ? 4 : 0;
+    for (std::size_t k = 0; k < 8; ++k)
+        lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(4 + k);
+
+    const int w = 20 + r.pick(90), h = 10 + r.pick(50);
+    FramebufferConfig cfg{w, h, PixelFormat::Rgba8};
+    cfg.depth_bits = r.pick(3) == 0 ? 16 : 24;
+    Framebuffer fast(cfg);
+    fill_random(fast, r.rng);
+    Framebuffer ref(fast);
+    const FragmentProgram program = make_fragment_program(state, key, lay, fast, FragmentOptions{});
+    DrawContext ctx;
+    ctx.bounds = {r.pick(3), r.pick(3), w - r.pick(3), h - r.pick(3)};
+    ctx.raster = lay;
+    ctx.program = &program;
+    ctx.clamp_vertex_color = state.clamp_vertex_color;
+    ctx.clamp_fragment_color = true;
+    const int tile = std::array<int, 4>{5, 8, 16, 64}[static_cast<std::size_t>(r.pick(4))];
+    const float range = std::array<float, 3>{1.5f, 8, 300}[static_cast<std::size_t>(r.pick(3))];
+    for (int n = 0; n < 8; ++n) {
+        float slots[3][12];
+        WindowVertex v[3];
+        for (int i = 0; i < 3; ++i) {
+            slots[i][0] = slots[i][1] = slots[i][2] = 0;
+            slots[i][3] = 1;
+            const float inv_w = r.uniform(0.2f, 2.0f);
+            // a / w as the vertex stage hands them over: strq, then rgba.
+            slots[i][4] = coordinate(r, range) * inv_w;
+            slots[i][5] = coordinate(r, range) * inv_w;
+            slots[i][6] = 0;
+            slots[i][7] = (r.pick(3) == 0 ? r.uniform(0.5f, 2.0f) : 1.0f) * inv_w;
+            for (int k = 8; k < 12; ++k) slots[i][k] = r.uniform(-0.2f, 1.2f);
+            v[i].x = r.uniform(-0.3f, 1.3f) * static_cast<float>(w);
+            v[i].y = r.uniform(-0.3f, 1.3f) * static_cast<float>(h);
+            v[i].z = r.uniform(-0.05f, 1.05f);
+            v[i].inv_w = inv_w;
+            v[i].slots = slots[i];
+        }
+        TriangleSetup t;
+        if (!setup_triangle(v[0], v[1], v[2], lay, 0, true, slots[2], ctx.bounds, t)) continue;
+        FragmentQuad qf, qr;
+        for (int ty = 0; ty < h; ty += tile)
+            for (int tx = 0; tx < w; tx += tile) {
+                const PixelRect rect = clip_rect({tx, ty, tx + tile, ty + tile}, ctx.bounds);
+                if (rect.empty()) continue;
+                ctx.target = &fast;
+                raster_triangle_chain(t, rect, ctx, qf);
+                ctx.target = &ref;
+                raster_triangle<&process_chain>(t, rect, ctx, qr);
+            }
+        const std::string d = first_difference(fast, ref);
+        EXPECT_EQ(d, "") << "seed " << seed << " triangle " << n << " (min "
+                         << static_cast<int>(
+                                state.fragment.textures[0].texture->params().min_filter)
+                         << ", tile " << tile << ", range " << range << ")";
+        if (!d.empty()) return 0;
+    }
+    return program.textured_span ? 1 : 0;
+}
+
+TEST(TexturedSpanKernel, MatchesTheQuadChain) {
+    int covered = 0;
+    for (unsigned seed = 1; seed <= 200; ++seed) covered += run(seed);
+    EXPECT_GT(covered, 120); // most random states are the kernel's (the rest check the routing)
+}
+
+TEST(TexturedSpanKernel, MatchesTheQuadChainOnEveryCompiledTarget) {
+    const auto tried = test::on_every_simd_target([] {
+        for (unsigned seed = 3000; seed < 3040; ++seed) run(seed);
+    });
+    EXPECT_GE(tried.size(), 2u);
+    RecordProperty("targets", test::target_names(tried));
+}
+
+TEST(TexturedSpanKernel, CoversOnlyTheChainItImplements) {
+    RenderState state;
+    state.texture_units[0].enabled = true;
+    Random r(5);
+    state.fragment.textures[0].texture = random_texture(r, true);
+    state.fragment.tex_env[0].mode = TexEnvMode::Modulate;
+    RasterLayout lay;
+    lay.tex[0] = 0;
+    lay.primary = 4;
+    lay.interp = 8;
+    const Framebuffer fb(16, 16);
+    auto covers = [&](const RenderState& s) {
+        return make_fragment_program(s, s.key(), lay, fb, FragmentOptions{}).textured_span;
+    };
+    EXPECT_TRUE(covers(state));
+    RenderState blended = state;
+    blended.fragment.blend.enabled = true;
+    EXPECT_FALSE(covers(blended));
+    RenderState fogged = state;
+    fogged.fragment.fog.enabled = true;
+    EXPECT_FALSE(covers(fogged));
+    RenderState replaced = state;
+    replaced.fragment.tex_env[0].mode = TexEnvMode::Decal;
+    EXPECT_FALSE(covers(replaced));
+}
+
+} // namespace
+} // namespace candela::pipeline
