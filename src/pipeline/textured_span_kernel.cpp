@@ -1,13 +1,14 @@
 // The textured span kernel (textured_span_kernel.hpp). Per lane, in the reference's order:
 //   z, 1/w and the attributes from the planes (span_simd-inl.h); (s, t) = (s * 1/q, t * 1/q);
-//   [depth test]; per quad the lengths hypot(ds * w, dt * h) of its row and column differences
-//   and lambda = float(log2(max(row, column))) (scalar libm, as FastSampler::prepared_quad);
+//   [depth test]; the lengths lod_length(ds * w, dt * h) of each quad's row and column
+//   differences and lambda = float(lod_log2(max(row, column))) (lod_math.hpp, in double);
 //   final_lod and the level / filter choice (fast_sampler.cpp at_lambda, in float where the
 //   double of the reference is exact); each level: u = double(s) * w (- 0.5), floor, frac in
 //   double to float, wrap; texels gathered and lerped a + f * (b - a); MODULATE saturated; the
 //   RGBA8 rounding of store_rgba8.
 #include "textured_span_kernel.hpp"
 
+#include "candela/lod_math.hpp"
 #include "fragment_program.hpp"
 #include "triangle_span.hpp"
 
@@ -131,6 +132,58 @@ HWY_INLINE Texel SampleLevels(const FastSampler::Prepared& sp, MI want, VI level
     return out;
 }
 
+// lod_log2 of every lane (lod_math.hpp), operation for operation.
+HWY_INLINE VD Log2(VD x) {
+    const DD dd;
+    const hn::RebindToUnsigned<DD> du64;
+    const hn::RebindToSigned<DD> di64;
+    const auto tiny = hn::Lt(x, hn::Set(dd, 0x1p-1022));
+    const VD xs = hn::IfThenElse(tiny, hn::Mul(x, hn::Set(dd, 0x1p54)), x);
+    const VD adjust = hn::IfThenElseZero(tiny, hn::Set(dd, -54.0));
+    const auto bits = hn::BitCast(du64, xs);
+    const auto biased = hn::And(hn::ShiftRight<52>(bits), hn::Set(du64, 0x7FFu));
+    VD e = hn::Sub(hn::ConvertTo(dd, hn::BitCast(di64, biased)), hn::Set(dd, 1023.0));
+    VD m = hn::BitCast(dd, hn::Or(hn::And(bits, hn::Set(du64, 0xFFFFFFFFFFFFFull)),
+                                  hn::Set(du64, 0x3FF0000000000000ull)));
+    const auto big = hn::Gt(m, hn::Set(dd, lod_detail::kSqrt2));
+    m = hn::IfThenElse(big, hn::Mul(m, hn::Set(dd, 0.5)), m);
+    e = hn::IfThenElse(big, hn::Add(e, hn::Set(dd, 1.0)), e);
+    const VD one = hn::Set(dd, 1.0);
+    const VD z = hn::Div(hn::Sub(m, one), hn::Add(m, one));
+    const VD z2 = hn::Mul(z, z);
+    const auto& c = lod_detail::kSeries;
+    VD p = hn::Set(dd, c[lod_detail::kTerms - 1]);
+    for (int i = lod_detail::kTerms - 2; i >= 0; --i)
+        p = hn::Add(hn::Mul(p, z2), hn::Set(dd, c[static_cast<std::size_t>(i)]));
+    VD r = hn::Add(hn::Add(e, adjust), hn::Mul(z, p));
+    const VD inf = hn::Set(dd, std::numeric_limits<double>::infinity());
+    r = hn::IfThenElse(hn::Eq(x, inf), inf, r);
+    r = hn::IfThenElse(hn::Gt(x, hn::Zero(dd)), r,
+                       hn::Set(dd, std::numeric_limits<double>::quiet_NaN()));
+    return hn::IfThenElse(hn::Eq(x, hn::Zero(dd)), hn::Neg(inf), r);
+}
+
+// lod_length(ds * w, dt * h) of one half: sqrt of the summed squares in double.
+HWY_INLINE VD LengthHalf(VD ds, VD dt, double w, double h) {
+    const DD dd;
+    const VD a = hn::Mul(ds, hn::Set(dd, w)), b = hn::Mul(dt, hn::Set(dd, h));
+    return hn::Sqrt(hn::Add(hn::Mul(a, a), hn::Mul(b, b)));
+}
+
+// lambda_base of every lane of one row: float(lod_log2(max(row length, column length))), the
+// row length from the lane pair's difference, the column one from the lane's own (std::max's
+// choice: the row unless it is less).
+HWY_INLINE VF LambdaBase(const FastSampler::Prepared& sp, VF dsx, VF dtx, VF dsy, VF dty) {
+    const auto rho = [&sp](VD rx, VD ry, VD cx, VD cy) {
+        const VD row = LengthHalf(rx, ry, sp.base_w, sp.base_h);
+        const VD column = LengthHalf(cx, cy, sp.base_w, sp.base_h);
+        return Log2(hn::IfThenElse(hn::Lt(row, column), column, row));
+    };
+    return ToFloat(
+        rho(LowerToDouble(dsx), LowerToDouble(dtx), LowerToDouble(dsy), LowerToDouble(dty)),
+        rho(UpperToDouble(dsx), UpperToDouble(dtx), UpperToDouble(dsy), UpperToDouble(dty)));
+}
+
 // at_lambda for the live lanes of one row.
 HWY_INLINE Texel AtLambda(const FastSampler::Prepared& sp, MI live, VF lambda_base, VF s, VF t) {
     const DF df;
@@ -221,8 +274,6 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
     const int interp = lay.interp;
     const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
     const auto depth_max = static_cast<double>(p.depth_max);
-    alignas(64) float lambda[2][64];
-    alignas(64) float dsx[2][64], dtx[2][64], dsy[64], dty[64];
 
     for (int y = r.y0 & ~1; y < r.y1; y += 2) {
         PixelSpan spans[2];
@@ -289,46 +340,20 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
                                              ctx.target->depth_row(row.y) + start);
             if (hn::AllFalse(di, hn::Or(rows[0].live, rows[1].live))) continue;
 
+            // Lane differences: a quad's row difference is odd lane - even lane, its column
+            // difference is the upper row - the lower one.
+            VF lambda[2] = {hn::Zero(df), hn::Zero(df)};
             if (!sp.mag_is_min) {
-                // Lane differences: a quad's row difference is odd lane - even lane, its column
-                // difference is the upper row - the lower one.
-                for (int j = 0; j < 2; ++j) {
-                    hn::Store(hn::Sub(hn::DupOdd(rows[j].s), hn::DupEven(rows[j].s)), df, dsx[j]);
-                    hn::Store(hn::Sub(hn::DupOdd(rows[j].t), hn::DupEven(rows[j].t)), df, dtx[j]);
-                }
-                hn::Store(hn::Sub(rows[1].s, rows[0].s), df, dsy);
-                hn::Store(hn::Sub(rows[1].t, rows[0].t), df, dty);
-                alignas(64) std::int32_t live_lanes[2][64];
+                const VF dsy = hn::Sub(rows[1].s, rows[0].s), dty = hn::Sub(rows[1].t, rows[0].t);
                 for (int j = 0; j < 2; ++j)
-                    hn::Store(hn::VecFromMask(di, rows[j].live), di, live_lanes[j]);
-                const auto length = [&sp](float ds, float dt) {
-                    return std::hypot(ds * sp.base_w, dt * sp.base_h);
-                };
-                for (int l = 0; l < lanes; l += 2) {
-                    if (!(live_lanes[0][l] | live_lanes[0][l + 1] | live_lanes[1][l] |
-                          live_lanes[1][l + 1]))
-                        continue;
-                    const double row_len[2] = {length(dsx[0][l], dtx[0][l]),
-                                               length(dsx[1][l], dtx[1][l])};
-                    const double column[2] = {length(dsy[l], dty[l]),
-                                              length(dsy[l + 1], dty[l + 1])};
-                    double last_rho = std::numeric_limits<double>::quiet_NaN();
-                    float last_lambda = 0.0f;
-                    for (int k = 0; k < 4; ++k) {
-                        const double rho = std::max(row_len[k >> 1], column[k & 1]);
-                        if (!(rho == last_rho)) {
-                            last_rho = rho;
-                            last_lambda = static_cast<float>(std::log2(rho));
-                        }
-                        lambda[k >> 1][l + (k & 1)] = last_lambda;
-                    }
-                }
+                    lambda[j] = LambdaBase(
+                        sp, hn::Sub(hn::DupOdd(rows[j].s), hn::DupEven(rows[j].s)),
+                        hn::Sub(hn::DupOdd(rows[j].t), hn::DupEven(rows[j].t)), dsy, dty);
             }
             for (int j = 0; j < 2; ++j) {
                 Row& row = rows[j];
                 if (!row.active || hn::AllFalse(di, row.live)) continue;
-                const VF lam = sp.mag_is_min ? hn::Zero(df) : hn::Load(df, lambda[j]);
-                const Texel tex = AtLambda(sp, row.live, lam, row.s, row.t);
+                const Texel tex = AtLambda(sp, row.live, lambda[j], row.s, row.t);
                 VF c[4];
                 for (int k = 0; k < 4; ++k) {
                     c[k] = Attribute(tri, interp, lay.primary + k, gx, row.gy, row.rw);

@@ -7,9 +7,8 @@
 // quads and the LOD's derivatives are lane differences, as the reference takes them from its
 // quads. Every lane repeats the reference's operations in order (raster.hpp's planes,
 // fast_sampler.cpp's levels, wraps and lerps in the same precision, FastTexEnv's product,
-// store_rgba8's rounding); the quad lengths (hypot) and their log2 are computed per quad by the
-// same libm calls as the reference, so images are bit-identical
-// (tests/pipeline/textured_span_kernel_test.cpp, every compiled target).
+// store_rgba8's rounding, the LOD's lod_length and lod_log2 of lod_math.hpp), so images are
+// bit-identical (tests/pipeline/textured_span_kernel_test.cpp, every compiled target).
 
 #include "raster.hpp"
 

@@ -4,4 +4,5 @@ candela_add_test(test_texture LABEL texture
           fast_sampler_test.cpp texel_converter_test.cpp
           depth_texture_test.cpp # ARB_depth_texture, ARB_shadow
           texture_3d_test.cpp # 3D textures
-          texture_border_test.cpp) # texture borders
+          texture_border_test.cpp # texture borders
+          lod_math_test.cpp) # the LOD arithmetic every path shares

@@ -5,6 +5,7 @@
 #include "pipeline/texture/fast_sampler.hpp"
 
 #include "candela/depth_texture.hpp"
+#include "candela/lod_math.hpp"
 #include "candela/texture_sampling.hpp"
 
 #include <algorithm>
@@ -213,7 +214,7 @@ void FastSampler::prepared_quad(const FastSampler& s, const Vec3 (&str)[4], unsi
     // Lane l's derivatives are its row's x difference and its column's y difference (the
     // reference's str[l | 1] - str[l & ~1] and str[l | 2] - str[l & ~2]), so the quad has only
     // four distinct |d(u,v)| lengths: each is computed once, with the reference's expression.
-    const auto length = [&s](Vec3 d) { return std::hypot(d.x * s.base_w_, d.y * s.base_h_); };
+    const auto length = [&s](Vec3 d) { return lod_length(d.x * s.base_w_, d.y * s.base_h_); };
     double row[2] = {0, 0}, column[2] = {0, 0};
     if (mask & 0x3u) row[0] = length(str[1] - str[0]);
     if (mask & 0xCu) row[1] = length(str[3] - str[2]);
@@ -226,7 +227,7 @@ void FastSampler::prepared_quad(const FastSampler& s, const Vec3 (&str)[4], unsi
         const double rho = std::max(row[l >> 1], column[l & 1]);
         if (!(rho == last_rho)) { // equal rho, equal log2 (NaN never compares equal)
             last_rho = rho;
-            last_lambda = static_cast<float>(std::log2(rho));
+            last_lambda = static_cast<float>(lod_log2(rho));
         }
         out[l] = store(s.at_lambda<RepeatS, RepeatT>(last_lambda, str[l].x, str[l].y));
     }

@@ -5,10 +5,10 @@
 // What it covers: complete 2D textures whose wrap modes are REPEAT or CLAMP_TO_EDGE, with every
 // min / mag filter. Per draw it hoists what the reference recomputes per fragment (completeness,
 // the level images, max_level_used, the bias sum, the switch-over c, the filter and wrap choice);
-// per fragment it keeps the reference's arithmetic in the same order (lambda from hypot and log2
-// in double, level selection, wrapping, the float lerps), so every result is the reference's.
-// REPEAT on a power-of-two level wraps with a mask. Anything else (1D, cube maps, CLAMP,
-// CLAMP_TO_BORDER, MIRRORED_REPEAT, incomplete textures, depth textures) samples through the
+// per fragment it keeps the reference's arithmetic in the same order (lambda from lod_length and
+// lod_log2 in double, level selection, wrapping, the float lerps), so every result is the
+// reference's. REPEAT on a power-of-two level wraps with a mask. Anything else (1D, cube maps,
+// CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT, incomplete textures, depth textures) samples through the
 // reference.
 
 #include "candela/math.hpp"

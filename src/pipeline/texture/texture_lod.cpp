@@ -2,6 +2,8 @@
 
 #include "candela/texture_sampling.hpp"
 
+#include "candela/lod_math.hpp"
+
 #include "pipeline/texture/cube_map_axes.hpp"
 
 #include <algorithm>
@@ -35,23 +37,23 @@ float lod_from_derivatives(const Texture& texture, Vec3 str, const TexCoordDeriv
         rho = std::max(std::fabs(d.d_dx.x * w), std::fabs(d.d_dy.x * w));
         break;
     case TextureTarget::Texture2D:
-        rho = std::max(std::hypot(d.d_dx.x * w, d.d_dx.y * h),
-                       std::hypot(d.d_dy.x * w, d.d_dy.y * h));
+        rho = std::max(lod_length(d.d_dx.x * w, d.d_dx.y * h),
+                       lod_length(d.d_dy.x * w, d.d_dy.y * h));
         break;
     case TextureTarget::Texture3D:
-        rho = std::max(std::hypot(d.d_dx.x * w, d.d_dx.y * h, d.d_dx.z * depth),
-                       std::hypot(d.d_dy.x * w, d.d_dy.y * h, d.d_dy.z * depth));
+        rho = std::max(lod_length(d.d_dx.x * w, d.d_dx.y * h, d.d_dx.z * depth),
+                       lod_length(d.d_dy.x * w, d.d_dy.y * h, d.d_dy.z * depth));
         break;
     case TextureTarget::CubeMap: {
         const texture_detail::FaceAxes a =
             texture_detail::face_axes(texture_detail::major_face(str));
         if (str[static_cast<std::size_t>(a.major)] == 0.0f) return 0.0f;
         const Vec2 dx = face_derivative(str, d.d_dx, a), dy = face_derivative(str, d.d_dy, a);
-        rho = std::max(std::hypot(dx.x * w, dx.y * h), std::hypot(dy.x * w, dy.y * h));
+        rho = std::max(lod_length(dx.x * w, dx.y * h), lod_length(dy.x * w, dy.y * h));
         break;
     }
     }
-    return static_cast<float>(std::log2(rho));
+    return static_cast<float>(lod_log2(rho)); // lod_math.hpp: the same bits in every path
 }
 
 float final_lod(const Texture& texture, float lambda_base, float unit_bias) {
