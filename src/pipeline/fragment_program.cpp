@@ -299,30 +299,54 @@ void push(FragmentProgram& p, QuadFn f) {
     p.stages[static_cast<std::size_t>(p.stage_count++)] = f;
 }
 
-// Whether the chain is one the textured span kernel draws (FragmentProgram::textured_span).
-bool textured_span_covers(const FragmentProgram& p, const StateKey& key) {
-    if (p.active_count != 1 || !p.active[0].sampler.prepared() || !p.fast_env.modulates_one())
-        return false;
-    const FastSampler::Prepared sp = p.active[0].sampler.prepared_state();
-    const int last = uses_mipmaps(sp.min_filter) ? sp.q : sp.base;
-    for (int k = sp.base; k <= last; ++k) { // repeat wraps by masks: power-of-two sizes
-        const FastSampler::Level& l = (*sp.levels)[static_cast<std::size_t>(k)];
-        if ((sp.repeat_s && l.mask_w < 0) || (sp.repeat_t && l.mask_h < 0)) return false;
-    }
+// The span chain kernel's reading of the program (FragmentProgram::span_chain): `on` when the
+// stages are, in order, ones it implements.
+SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const RenderState& state) {
+    SpanChain c;
+    const FragmentState& f = state.fragment;
     const auto shade = static_cast<ShadeModel>(key.shade);
-    if (shade == ShadeModel::Phong || key.color_sum) return false;
-    if (p.depth_on && p.depth_max == kDepth32FMax) return false;
+    if (shade == ShadeModel::Phong || p.format == nullptr ||
+        p.format->format != PixelFormat::Rgba8 || !p.mask.all() || p.dither ||
+        (p.depth_on && p.depth_max == kDepth32FMax))
+        return c;
+    c.textured = p.active_count == 1;
+    if (p.active_count > 1) return c;
+    if (c.textured) {
+        if (!p.active[0].sampler.prepared() || !p.fast_env.prepared() || p.fast_env.count() != 1)
+            return c;
+        c.env = p.fast_env.unit(0);
+        const FastSampler::Prepared sp = p.active[0].sampler.prepared_state();
+        const int last = uses_mipmaps(sp.min_filter) ? sp.q : sp.base;
+        for (int k = sp.base; k <= last; ++k) { // repeat wraps by masks: power-of-two sizes
+            const FastSampler::Level& l = (*sp.levels)[static_cast<std::size_t>(k)];
+            if ((sp.repeat_s && l.mask_w < 0) || (sp.repeat_t && l.mask_h < 0)) return c;
+        }
+    }
     int i = 0;
-    if (p.depth_on &&
-        p.stages[static_cast<std::size_t>(i++)] != depth_stage_fn(p.depth_func, p.depth_write))
+    const auto next = [&p, &i](QuadFn fn) {
+        if (i < p.stage_count && p.stages[static_cast<std::size_t>(i)] == fn) return ++i, true;
         return false;
-    return p.stage_count == i + 3 &&
-           p.stages[static_cast<std::size_t>(i)] == shade_fn(shade, false) &&
-           p.stages[static_cast<std::size_t>(i + 1)] == &texture_stage &&
-           p.stages[static_cast<std::size_t>(i + 2)] == &store_rgba8<StoreMode::Replace> &&
-           p.mask.all() && !p.dither;
+    };
+    const QuadFn depth = p.depth_on ? depth_stage_fn(p.depth_func, p.depth_write) : nullptr;
+    c.early_depth = p.depth_on && next(depth);
+    if (!next(shade_fn(shade, key.color_sum))) return c;
+    if (c.textured && !next(&texture_stage)) return c;
+    c.color_sum = next(&color_sum_stage);
+    if (f.fog.enabled) {
+        if (!next(key.fog_per_vertex ? &fog_stage<true> : &fog_stage<false>)) return c;
+        c.fog = key.fog_per_vertex              ? SpanChain::Fog::PerVertex
+                : f.fog.mode == FogMode::Linear ? SpanChain::Fog::Linear
+                : f.fog.mode == FogMode::Exp    ? SpanChain::Fog::Exp
+                                                : SpanChain::Fog::Exp2;
+    }
+    c.alpha_test = p.alpha_bits == 8 && next(&alpha_stage<true>);
+    c.late_depth = p.depth_on && !c.early_depth && next(depth);
+    if (p.depth_on && !c.early_depth && !c.late_depth) return c;
+    c.blend = next(&store_rgba8<StoreMode::BlendFixed>);
+    if (!c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
+    c.on = i == p.stage_count;
+    return c;
 }
-
 } // namespace
 
 void push_stage(FragmentProgram& p, QuadFn f) {
@@ -453,7 +477,7 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
         }
     }
     if (state.count_samples) push(p, &count_samples_stage); // ARB_occlusion_query
-    p.textured_span = textured_span_covers(p, key);
+    p.span_chain = span_chain_of(p, key, state);
     return p;
 }
 

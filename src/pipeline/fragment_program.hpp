@@ -30,6 +30,19 @@ struct ActiveTexture {
     FastSampler sampler; // texturing fast path: prepared per draw (reference when not covered)
 };
 
+/// A chain the span chain kernel covers (chain_span_kernel.hpp), stage by stage.
+struct SpanChain {
+    enum class Fog { None, PerVertex, Linear, Exp, Exp2 };
+    bool on = false;
+    bool early_depth = false, late_depth = false;
+    bool textured = false;
+    FastTexEnv::Unit env;   // the texture unit's REPLACE / MODULATE and their sources
+    bool color_sum = false; // the secondary colour is added after texturing
+    Fog fog = Fog::None;
+    bool alpha_test = false; // in 8-bit fixed point (alpha_test_fixed)
+    bool blend = false;      // blend_fixed<8>, else the colour replaces the pixel
+};
+
 inline constexpr int kMaxFragmentStages = 11; // 9 at most with the occlusion count; spare
 
 struct FragmentProgram {
@@ -67,10 +80,9 @@ struct FragmentProgram {
 
     int stage_count = 0;
     std::array<QuadFn, kMaxFragmentStages> stages{};
-    // The chain is [depth test] -> flat or smooth shading -> one unit's 2D texture, prepared
-    // (FastSampler, power-of-two levels where it repeats) and MODULATE -> the RGBA8 store: the
-    // textured span kernel draws its triangles (textured_span_kernel.hpp).
-    bool textured_span = false;
+    // The chain as the span chain kernel runs it (chain_span_kernel.hpp); on: it draws the
+    // draw's triangles.
+    SpanChain span_chain;
 };
 
 struct FragmentOptions {

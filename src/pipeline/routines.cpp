@@ -1,9 +1,9 @@
 #include "routines.hpp"
 
+#include "chain_span_kernel.hpp"
 #include "fragment_pipeline.hpp"
 #include "fragment_program.hpp"
 #include "span_kernel.hpp"
-#include "textured_span_kernel.hpp"
 
 #include <array>
 

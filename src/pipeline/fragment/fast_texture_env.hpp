@@ -45,6 +45,10 @@ class FastTexEnv {
         bool alpha_src_texture[2] = {true, true};
     };
 
+    /// The enabled units in order (count() of them), when prepared().
+    int count() const { return count_; }
+    const Unit& unit(int k) const { return units_[static_cast<std::size_t>(k)]; }
+
   private:
     Rgba apply_chain(const Rgba* texels, Rgba primary) const;
 

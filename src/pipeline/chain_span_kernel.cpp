@@ -1,13 +1,16 @@
-// The textured span kernel (textured_span_kernel.hpp). Per lane, in the reference's order:
+// The span chain kernel (chain_span_kernel.hpp). Per lane, in the reference's order:
 //   z, 1/w and the attributes from the planes (span_simd-inl.h); (s, t) = (s * 1/q, t * 1/q);
-//   [depth test]; the lengths lod_length(ds * w, dt * h) of each quad's row and column
+//   [early depth]; the lengths lod_length(ds * w, dt * h) of each quad's row and column
 //   differences and lambda = float(lod_log2(max(row, column))) (lod_math.hpp, in double);
 //   final_lod and the level / filter choice (fast_sampler.cpp at_lambda, in float where the
 //   double of the reference is exact); each level: u = double(s) * w (- 0.5), floor, frac in
-//   double to float, wrap; texels gathered and lerped a + f * (b - a); MODULATE saturated; the
-//   RGBA8 rounding of store_rgba8.
-#include "textured_span_kernel.hpp"
+//   double to float, wrap; texels gathered and lerped a + f * (b - a); the environment
+//   saturated; colour sum; fog; the alpha test on unorm8 codes; [late depth]; the RGBA8 codes
+//   of store_rgba8, blended as blend_fixed<8> (products exact in 32-bit lanes, one rounding).
+#include "chain_span_kernel.hpp"
 
+#include "candela/dither.hpp"
+#include "candela/fog.hpp"
 #include "candela/lod_math.hpp"
 #include "fragment_program.hpp"
 #include "triangle_span.hpp"
@@ -18,7 +21,7 @@
 #include <limits>
 
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "pipeline/textured_span_kernel.cpp"
+#define HWY_TARGET_INCLUDE "pipeline/chain_span_kernel.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep
 #include <hwy/highway.h>
 
@@ -30,8 +33,8 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 #if HWY_TARGET == HWY_SCALAR
-void RasterTexturedImpl(const TriangleSetup& t, const PixelRect& r, const DrawContext& ctx,
-                        FragmentQuad& q, TriangleFn reference) {
+void RasterChainImpl(const TriangleSetup& t, const PixelRect& r, const DrawContext& ctx,
+                     FragmentQuad& q, TriangleFn reference) {
     reference(t, r, ctx, q);
 }
 #else
@@ -249,6 +252,158 @@ HWY_INLINE Texel AtLambda(const FastSampler::Prepared& sp, MI live, VF lambda_ba
     return Select(hn::RebindMask(df, two), Lerp(first, second, frac), first);
 }
 
+// The colour of every lane, as the chain's stages change it.
+struct Color {
+    VF r, g, b, a;
+};
+
+// FastTexEnv's one unit: REPLACE or MODULATE of TEXTURE / PREVIOUS, saturated.
+HWY_INLINE Color TexEnv(const FastTexEnv::Unit& u, const Texel& t, const Color& prev) {
+    const DF df;
+    const auto pick = [](bool texture, VF tv, VF pv) { return texture ? tv : pv; };
+    Color c;
+    const VF r0 = pick(u.rgb_src_texture[0], t.r, prev.r),
+             g0 = pick(u.rgb_src_texture[0], t.g, prev.g),
+             b0 = pick(u.rgb_src_texture[0], t.b, prev.b);
+    if (u.rgb_modulate) {
+        c.r = Clamp01(df, hn::Mul(r0, pick(u.rgb_src_texture[1], t.r, prev.r)));
+        c.g = Clamp01(df, hn::Mul(g0, pick(u.rgb_src_texture[1], t.g, prev.g)));
+        c.b = Clamp01(df, hn::Mul(b0, pick(u.rgb_src_texture[1], t.b, prev.b)));
+    } else {
+        c.r = Clamp01(df, r0);
+        c.g = Clamp01(df, g0);
+        c.b = Clamp01(df, b0);
+    }
+    const VF a0 = pick(u.alpha_src_texture[0], t.a, prev.a);
+    c.a = u.alpha_modulate ? Clamp01(df, hn::Mul(a0, pick(u.alpha_src_texture[1], t.a, prev.a)))
+                           : Clamp01(df, a0);
+    return c;
+}
+
+// fog_factor for the per-fragment modes (saturated; EXP and EXP2 through std::exp per lane).
+HWY_INLINE VF FogFactor(SpanChain::Fog mode, const FogState& fog, VF c) {
+    const DF df;
+    if (mode == SpanChain::Fog::Linear) {
+        if (fog.end == fog.start)
+            return hn::IfThenElseZero(hn::Lt(c, hn::Set(df, fog.end)), hn::Set(df, 1.0f));
+        return Clamp01(df,
+                       hn::Div(hn::Sub(hn::Set(df, fog.end), c), hn::Set(df, fog.end - fog.start)));
+    }
+    alignas(64) float v[64];
+    hn::Store(c, df, v);
+    for (std::size_t l = 0; l < hn::Lanes(df); ++l) {
+        if (mode == SpanChain::Fog::Exp) {
+            v[l] = std::exp(-fog.density * v[l]);
+        } else {
+            const float dc = fog.density * v[l];
+            v[l] = std::exp(-(dc * dc));
+        }
+    }
+    return Clamp01(df, hn::Load(df, v));
+}
+
+// apply_fog: f c + (1 - f) fog colour for RGB, alpha unchanged.
+HWY_INLINE Color ApplyFog(const Rgba& fog, VF f, const Color& c) {
+    const DF df;
+    const VF g = hn::Sub(hn::Set(df, 1.0f), f);
+    const auto mix = [&](VF v, float fc) {
+        return hn::Add(hn::Mul(f, v), hn::Mul(g, hn::Set(df, fc)));
+    };
+    return {mix(c.r, fog.r), mix(c.g, fog.g), mix(c.b, fog.b), c.a};
+}
+
+// Codes of one channel of the four (r, g, b, a) of a colour.
+struct Codes {
+    VI c[4];
+};
+
+HWY_INLINE VI
+DivMaxRound(VI x) { // fixed_detail::div_max_round<8>: (t + (t >> 8)) >> 8, t = x + 128
+    const DI di;
+    const VI t = hn::Add(x, hn::Set(di, 128));
+    return hn::ShiftRight<8>(hn::Add(t, hn::ShiftRight<8>(t)));
+}
+
+// blend_fixed<8>'s factor of channel ch.
+HWY_INLINE VI BlendFactorCodes(BlendFactor f, int ch, const Codes& s, const Codes& d,
+                               const CodeRgba& k) {
+    const DI di;
+    const VI m = hn::Set(di, 255);
+    const std::uint8_t kc[4] = {k.r, k.g, k.b, k.a};
+    switch (f) {
+    case BlendFactor::Zero:
+        return hn::Zero(di);
+    case BlendFactor::One:
+        return m;
+    case BlendFactor::SrcColor:
+        return s.c[ch];
+    case BlendFactor::OneMinusSrcColor:
+        return hn::Sub(m, s.c[ch]);
+    case BlendFactor::DstColor:
+        return d.c[ch];
+    case BlendFactor::OneMinusDstColor:
+        return hn::Sub(m, d.c[ch]);
+    case BlendFactor::SrcAlpha:
+        return s.c[3];
+    case BlendFactor::OneMinusSrcAlpha:
+        return hn::Sub(m, s.c[3]);
+    case BlendFactor::DstAlpha:
+        return d.c[3];
+    case BlendFactor::OneMinusDstAlpha:
+        return hn::Sub(m, d.c[3]);
+    case BlendFactor::ConstantColor:
+        return hn::Set(di, kc[ch]);
+    case BlendFactor::OneMinusConstantColor:
+        return hn::Set(di, 255 - kc[ch]);
+    case BlendFactor::ConstantAlpha:
+        return hn::Set(di, k.a);
+    case BlendFactor::OneMinusConstantAlpha:
+        return hn::Set(di, 255 - k.a);
+    case BlendFactor::SrcAlphaSaturate:
+        return ch == 3 ? m : hn::Min(s.c[3], hn::Sub(m, d.c[3]));
+    }
+    return hn::Zero(di);
+}
+
+// blend_fixed<8> of every lane: Min / Max pick a code; Add, Subtract and ReverseSubtract round
+// the exact Cs S +- Cd D once (saturated).
+HWY_INLINE Codes BlendFixed(const BlendState& st, const CodeRgba& k, const Codes& s,
+                            const Codes& d) {
+    const DI di;
+    Codes out;
+    for (int ch = 0; ch < 4; ++ch) {
+        const bool alpha = ch == 3;
+        const BlendEquation eq = alpha ? st.alpha_equation : st.rgb_equation;
+        const VI cs = s.c[ch], cd = d.c[ch];
+        if (eq == BlendEquation::Min) {
+            out.c[ch] = hn::Min(cs, cd);
+            continue;
+        }
+        if (eq == BlendEquation::Max) {
+            out.c[ch] = hn::Max(cs, cd);
+            continue;
+        }
+        const VI ps = hn::Mul(cs, BlendFactorCodes(alpha ? st.src_alpha : st.src_rgb, ch, s, d, k));
+        const VI pd = hn::Mul(cd, BlendFactorCodes(alpha ? st.dst_alpha : st.dst_rgb, ch, s, d, k));
+        if (eq == BlendEquation::Add) {
+            out.c[ch] = DivMaxRound(hn::Min(hn::Add(ps, pd), hn::Set(di, 255 * 255)));
+        } else {
+            const VI p = eq == BlendEquation::Subtract ? ps : pd,
+                     q = eq == BlendEquation::Subtract ? pd : ps;
+            out.c[ch] = hn::IfThenElseZero(hn::Gt(p, q), DivMaxRound(hn::Sub(p, q)));
+        }
+    }
+    return out;
+}
+
+HWY_INLINE Codes Unpack(VI pixels) {
+    const DI di;
+    const VI byte = hn::Set(di, 0xFF);
+    return {{hn::And(pixels, byte), hn::And(hn::ShiftRight<8>(pixels), byte),
+             hn::And(hn::ShiftRight<16>(pixels), byte),
+             hn::BitCast(di, hn::ShiftRight<24>(hn::BitCast(DU(), pixels)))}};
+}
+
 // One pixel row of a step: where it is, what it covers, its texture coordinates.
 struct Row {
     bool active = false; // inside the triangle's rectangle (its memory may be touched)
@@ -259,8 +414,8 @@ struct Row {
     VF rw, s, t;
 };
 
-void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const DrawContext& ctx,
-                        FragmentQuad& q, TriangleFn reference) {
+void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const DrawContext& ctx,
+                     FragmentQuad& q, TriangleFn reference) {
     const PixelRect r = clip_rect(tri.box, tile);
     if (r.empty()) return;
     const DF df;
@@ -268,12 +423,17 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
     const DD dd;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const FragmentProgram& p = *ctx.program;
+    const SpanChain& chain = p.span_chain;
     const ActiveTexture& unit = p.active[0];
-    const FastSampler::Prepared sp = unit.sampler.prepared_state();
+    const FastSampler::Prepared sp =
+        chain.textured ? unit.sampler.prepared_state() : FastSampler::Prepared{};
     const RasterLayout& lay = ctx.raster;
     const int interp = lay.interp;
     const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
     const auto depth_max = static_cast<double>(p.depth_max);
+    // alpha_test_fixed's reference code (the fragment's is its unorm8 code).
+    const auto alpha_ref = static_cast<std::int32_t>(
+        std::floor(static_cast<double>(saturate(p.alpha.ref)) * 255.0 + 0.5));
 
     for (int y = r.y0 & ~1; y < r.y1; y += 2) {
         PixelSpan spans[2];
@@ -309,15 +469,16 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
                 row.gy = static_cast<float>(fy);
                 row.zy = tri.dzdy * fy;
                 row.rw = InverseW(tri, gx, row.gy);
-                const VF inv = hn::Div(hn::Set(df, 1.0f),
-                                       Attribute(tri, interp, unit.attr + 3, gx, row.gy, row.rw));
-                row.s = hn::Mul(Attribute(tri, interp, unit.attr, gx, row.gy, row.rw), inv);
-                row.t = hn::Mul(Attribute(tri, interp, unit.attr + 1, gx, row.gy, row.rw), inv);
                 const PixelSpan& sp_row = spans[j];
                 row.live = sp_row.empty()
                                ? hn::FirstN(di, 0)
                                : hn::And(hn::Gt(px, hn::Set(di, std::max(x, sp_row.x0) - 1)),
                                          hn::Lt(px, hn::Set(di, sp_row.x1)));
+                if (!chain.textured) continue;
+                const VF inv = hn::Div(hn::Set(df, 1.0f),
+                                       Attribute(tri, interp, unit.attr + 3, gx, row.gy, row.rw));
+                row.s = hn::Mul(Attribute(tri, interp, unit.attr, gx, row.gy, row.rw), inv);
+                row.t = hn::Mul(Attribute(tri, interp, unit.attr + 1, gx, row.gy, row.rw), inv);
                 // Texel indices are 32-bit here: a live coordinate this large takes the
                 // reference (non-finite ones are 0 there, as here).
                 const VF limit = hn::Set(df, 65536.0f);
@@ -332,7 +493,7 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
                 reference(tri, clip_rect(PixelRect{x, y, start + lanes, y + 2}, r), ctx, q);
                 continue;
             }
-            if (p.depth_on)
+            if (chain.early_depth)
                 for (Row& row : rows)
                     if (row.active && !hn::AllFalse(di, row.live))
                         row.live = DepthStep(tri, row.zy, fx_lo, fx_hi, depth_max, p.depth_func,
@@ -343,7 +504,7 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
             // Lane differences: a quad's row difference is odd lane - even lane, its column
             // difference is the upper row - the lower one.
             VF lambda[2] = {hn::Zero(df), hn::Zero(df)};
-            if (!sp.mag_is_min) {
+            if (chain.textured && !sp.mag_is_min) {
                 const VF dsy = hn::Sub(rows[1].s, rows[0].s), dty = hn::Sub(rows[1].t, rows[0].t);
                 for (int j = 0; j < 2; ++j)
                     lambda[j] = LambdaBase(
@@ -353,18 +514,50 @@ void RasterTexturedImpl(const TriangleSetup& tri, const PixelRect& tile, const D
             for (int j = 0; j < 2; ++j) {
                 Row& row = rows[j];
                 if (!row.active || hn::AllFalse(di, row.live)) continue;
-                const Texel tex = AtLambda(sp, row.live, lambda[j], row.s, row.t);
-                VF c[4];
-                for (int k = 0; k < 4; ++k) {
-                    c[k] = Attribute(tri, interp, lay.primary + k, gx, row.gy, row.rw);
-                    if (clamp_colors) c[k] = Clamp01(df, c[k]);
+                const auto attribute = [&](int k) {
+                    const VF v = Attribute(tri, interp, k, gx, row.gy, row.rw);
+                    return clamp_colors ? Clamp01(df, v) : v;
+                };
+                Color c{attribute(lay.primary), attribute(lay.primary + 1),
+                        attribute(lay.primary + 2), attribute(lay.primary + 3)};
+                if (chain.textured)
+                    c = TexEnv(chain.env, AtLambda(sp, row.live, lambda[j], row.s, row.t), c);
+                if (chain.color_sum) { // color_sum: RGB plus the secondary colour
+                    const auto sum = [&](VF v, int k) {
+                        const VF t = hn::Add(v, attribute(lay.secondary + k));
+                        return ctx.clamp_fragment_color ? Clamp01(df, t) : t;
+                    };
+                    c.r = sum(c.r, 0);
+                    c.g = sum(c.g, 1);
+                    c.b = sum(c.b, 2);
                 }
-                // FastTexEnv's one-unit MODULATE, saturated; then store_rgba8's rounding.
-                const VI pixels = PackRgba8(Unorm8(Clamp01(df, hn::Mul(tex.r, c[0]))),
-                                            Unorm8(Clamp01(df, hn::Mul(tex.g, c[1]))),
-                                            Unorm8(Clamp01(df, hn::Mul(tex.b, c[2]))),
-                                            Unorm8(Clamp01(df, hn::Mul(tex.a, c[3]))));
-                StorePixels(pixels, row.live, ctx.target->color_row(row.y) + start);
+                if (chain.fog != SpanChain::Fog::None) {
+                    const VF coord = Attribute(tri, interp, lay.fog, gx, row.gy, row.rw);
+                    const VF f = chain.fog == SpanChain::Fog::PerVertex
+                                     ? Clamp01(df, coord)
+                                     : FogFactor(chain.fog, p.fog, coord);
+                    c = ApplyFog(p.fog.color, f, c);
+                }
+                const VI alpha = Unorm8(c.a);
+                if (chain.alpha_test) {
+                    row.live =
+                        hn::And(row.live, DepthPasses(p.alpha.func, alpha, hn::Set(di, alpha_ref)));
+                    if (hn::AllFalse(di, row.live)) continue;
+                }
+                if (chain.late_depth) {
+                    row.live =
+                        DepthStep(tri, row.zy, fx_lo, fx_hi, depth_max, p.depth_func, p.depth_write,
+                                  row.live, ctx.target->depth_row(row.y) + start);
+                    if (hn::AllFalse(di, row.live)) continue;
+                }
+                Rgba8* pixels_at = ctx.target->color_row(row.y) + start;
+                Codes src{{Unorm8(c.r), Unorm8(c.g), Unorm8(c.b), alpha}};
+                if (chain.blend) {
+                    const VI dst = hn::BitCast(
+                        di, hn::LoadU(DU(), reinterpret_cast<const std::uint32_t*>(pixels_at)));
+                    src = BlendFixed(p.blend, p.blend_constant8, src, Unpack(dst));
+                }
+                StorePixels(PackRgba8(src.c[0], src.c[1], src.c[2], src.c[3]), row.live, pixels_at);
             }
         }
     }
@@ -378,18 +571,18 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace candela::pipeline {
 
-HWY_EXPORT(RasterTexturedImpl);
+HWY_EXPORT(RasterChainImpl);
 
-void raster_triangle_textured(const TriangleSetup& t, const PixelRect& tile, const DrawContext& ctx,
-                              FragmentQuad& q, TriangleFn reference) {
-    HWY_DYNAMIC_DISPATCH(RasterTexturedImpl)(t, tile, ctx, q, reference);
+void raster_triangle_span_chain(const TriangleSetup& t, const PixelRect& tile,
+                                const DrawContext& ctx, FragmentQuad& q, TriangleFn reference) {
+    HWY_DYNAMIC_DISPATCH(RasterChainImpl)(t, tile, ctx, q, reference);
 }
 
 void raster_triangle_chain(const TriangleSetup& t, const PixelRect& tile, const DrawContext& ctx,
                            FragmentQuad& q) {
     constexpr TriangleFn reference = &raster_triangle<&process_chain>;
-    if (ctx.program && ctx.program->textured_span && !ctx.polygon_stipple)
-        return raster_triangle_textured(t, tile, ctx, q, reference);
+    if (ctx.program && ctx.program->span_chain.on && !ctx.polygon_stipple)
+        return raster_triangle_span_chain(t, tile, ctx, q, reference);
     reference(t, tile, ctx, q);
 }
 

@@ -1,13 +1,15 @@
-// The textured span kernel against the quad chain it replaces: random mipmapped textures (power
-// of two to repeat, any size to clamp), every filter pair, LOD bias and clamps, random
-// perspective triangles with texture coordinates from tiny to beyond the kernel's 32-bit range
-// (those steps take the reference), depth tests on 16- and 24-bit buffers of random contents,
-// flat and smooth colours. Colour and depth planes must be memcmp-identical, on every compiled
-// Highway target.
+// The span chain kernel against the quad chain it replaces: random mipmapped textures (power of
+// two to repeat, any size to clamp), every filter pair, LOD bias and clamps, every environment
+// mode (the kernel takes REPLACE and MODULATE, the others check the routing), random perspective
+// triangles with texture coordinates from tiny to beyond the kernel's 32-bit range (those steps
+// take the reference), colour sum, every fog mode per fragment and per vertex, the alpha test,
+// every blend factor and equation, depth tests early and late on 16- and 24-bit buffers of random
+// contents, flat and smooth colours, untextured draws. Colour and depth planes must be
+// memcmp-identical, on every compiled Highway target.
 #include "every_simd_target.hpp"
+#include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
 #include "pipeline/setup.hpp"
-#include "pipeline/textured_span_kernel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -90,15 +92,51 @@ std::string first_difference(const Framebuffer& a, const Framebuffer& b) {
     return "";
 }
 
+void random_fragment_ops(Random& r, RenderState& state) {
+    FragmentState& f = state.fragment;
+    if (r.pick(3) == 0) {
+        f.fog.enabled = true;
+        f.fog.mode = static_cast<FogMode>(r.pick(3));
+        f.fog.start = r.uniform(-1, 1);
+        f.fog.end = r.pick(8) == 0 ? f.fog.start : f.fog.start + r.uniform(0.1f, 3.0f);
+        f.fog.set_density(r.uniform(0, 3));
+        f.fog.set_color({r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1)});
+        f.fog.hint = r.pick(3) == 0 ? FogHint::Fastest : FogHint::Nicest;
+    }
+    if (r.pick(3) == 0) {
+        f.alpha_test.enabled = true;
+        f.alpha_test.func = static_cast<CompareFunc>(r.pick(8));
+        f.alpha_test.set_ref(r.pick(4) == 0 ? static_cast<float>(r.pick(256)) / 255.0f
+                                            : r.uniform(0, 1));
+    }
+    if (r.pick(2) == 0) {
+        f.blend.enabled = true;
+        const auto factor = [&r](bool dst) {
+            return static_cast<BlendFactor>(r.pick(dst ? 14 : 15)); // no SRC_ALPHA_SATURATE dst
+        };
+        f.blend.set_func(factor(false), factor(true), factor(false), factor(true));
+        f.blend.rgb_equation = static_cast<BlendEquation>(r.pick(5));
+        f.blend.alpha_equation = static_cast<BlendEquation>(r.pick(5));
+        f.blend.set_color({r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1)});
+    }
+    state.color_sum.enabled = r.pick(3) == 0;
+}
+
 // One seed: a texture and state, a buffer, triangles drawn by both routines tile by tile.
 // Returns how many draws the kernel covered.
 int run(unsigned seed) {
     Random r(seed);
     const bool pot = r.pick(3) != 0;
     RenderState state;
-    state.texture_units[0].enabled = true;
-    state.fragment.textures[0].texture = random_texture(r, pot);
-    state.fragment.tex_env[0].mode = TexEnvMode::Modulate;
+    const bool textured = r.pick(5) != 0;
+    if (textured) {
+        state.texture_units[0].enabled = true;
+        state.fragment.textures[0].texture = random_texture(r, pot);
+        const TexEnvMode modes[5] = {TexEnvMode::Modulate, TexEnvMode::Replace, TexEnvMode::Decal,
+                                     TexEnvMode::Blend, TexEnvMode::Add};
+        state.fragment.tex_env[0].mode = r.pick(3) ? TexEnvMode::Modulate : modes[r.pick(5)];
+    }
+    random_fragment_ops(r, state);
     if (r.pick(4) == 0) state.fragment.textures[0].lod_bias = r.uniform(-1, 1);
     state.depth.test_enabled = r.pick(3) != 0;
     state.depth.func = static_cast<CompareFunc>(r.pick(8));
@@ -108,13 +146,16 @@ int run(unsigned seed) {
     state.clamp_vertex_color = r.pick(4) != 0;
     const StateKey key = state.key();
 
-    // Raster attributes: texture strq interpolated, then the colour (interpolated or flat).
+    // Raster attributes: texture strq and the fog coordinate interpolated, the colours
+    // interpolated or flat.
     RasterLayout lay;
-    lay.tex[0] = 0;
-    lay.primary = 4;
-    lay.interp = flat ? 4 : 8;
-    lay.flat = flat ? 4 : 0;
-    for (std::size_t k = 0; k < 8; ++k)
+    lay.tex[0] = textured ? 0 : -1;
+    lay.fog = 4;
+    lay.primary = 5;
+    lay.secondary = 9;
+    lay.interp = flat ? 5 : 13;
+    lay.flat = flat ? 8 : 0;
+    for (std::size_t k = 0; k < 13; ++k)
         lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(4 + k);
 
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
@@ -133,7 +174,7 @@ int run(unsigned seed) {
     const int tile = std::array<int, 4>{5, 8, 16, 64}[static_cast<std::size_t>(r.pick(4))];
     const float range = std::array<float, 3>{1.5f, 8, 300}[static_cast<std::size_t>(r.pick(3))];
     for (int n = 0; n < 8; ++n) {
-        float slots[3][12];
+        float slots[3][17];
         WindowVertex v[3];
         for (int i = 0; i < 3; ++i) {
             slots[i][0] = slots[i][1] = slots[i][2] = 0;
@@ -144,7 +185,8 @@ int run(unsigned seed) {
             slots[i][5] = coordinate(r, range) * inv_w;
             slots[i][6] = 0;
             slots[i][7] = (r.pick(3) == 0 ? r.uniform(0.5f, 2.0f) : 1.0f) * inv_w;
-            for (int k = 8; k < 12; ++k) slots[i][k] = r.uniform(-0.2f, 1.2f);
+            slots[i][8] = r.uniform(-1.0f, 3.0f) * inv_w; // fog coordinate
+            for (int k = 9; k < 17; ++k) slots[i][k] = r.uniform(-0.2f, 1.2f);
             v[i].x = r.uniform(-0.3f, 1.3f) * static_cast<float>(w);
             v[i].y = r.uniform(-0.3f, 1.3f) * static_cast<float>(h);
             v[i].z = r.uniform(-0.05f, 1.05f);
@@ -164,30 +206,29 @@ int run(unsigned seed) {
                 raster_triangle<&process_chain>(t, rect, ctx, qr);
             }
         const std::string d = first_difference(fast, ref);
-        EXPECT_EQ(d, "") << "seed " << seed << " triangle " << n << " (min "
-                         << static_cast<int>(
-                                state.fragment.textures[0].texture->params().min_filter)
-                         << ", tile " << tile << ", range " << range << ")";
+        EXPECT_EQ(d, "") << "seed " << seed << " triangle " << n << " (kernel "
+                         << program.span_chain.on << ", tile " << tile << ", range " << range
+                         << ")";
         if (!d.empty()) return 0;
     }
-    return program.textured_span ? 1 : 0;
+    return program.span_chain.on ? 1 : 0;
 }
 
-TEST(TexturedSpanKernel, MatchesTheQuadChain) {
+TEST(ChainSpanKernel, MatchesTheQuadChain) {
     int covered = 0;
-    for (unsigned seed = 1; seed <= 200; ++seed) covered += run(seed);
-    EXPECT_GT(covered, 120); // most random states are the kernel's (the rest check the routing)
+    for (unsigned seed = 1; seed <= 400; ++seed) covered += run(seed);
+    EXPECT_GT(covered, 200); // most random states are the kernel's (the rest check the routing)
 }
 
-TEST(TexturedSpanKernel, MatchesTheQuadChainOnEveryCompiledTarget) {
+TEST(ChainSpanKernel, MatchesTheQuadChainOnEveryCompiledTarget) {
     const auto tried = test::on_every_simd_target([] {
-        for (unsigned seed = 3000; seed < 3040; ++seed) run(seed);
+        for (unsigned seed = 3000; seed < 3080; ++seed) run(seed);
     });
     EXPECT_GE(tried.size(), 2u);
     RecordProperty("targets", test::target_names(tried));
 }
 
-TEST(TexturedSpanKernel, CoversOnlyTheChainItImplements) {
+TEST(ChainSpanKernel, CoversOnlyTheChainsItImplements) {
     RenderState state;
     state.texture_units[0].enabled = true;
     Random r(5);
@@ -199,18 +240,28 @@ TEST(TexturedSpanKernel, CoversOnlyTheChainItImplements) {
     lay.interp = 8;
     const Framebuffer fb(16, 16);
     auto covers = [&](const RenderState& s) {
-        return make_fragment_program(s, s.key(), lay, fb, FragmentOptions{}).textured_span;
+        return make_fragment_program(s, s.key(), lay, fb, FragmentOptions{}).span_chain.on;
     };
     EXPECT_TRUE(covers(state));
     RenderState blended = state;
     blended.fragment.blend.enabled = true;
-    EXPECT_FALSE(covers(blended));
-    RenderState fogged = state;
-    fogged.fragment.fog.enabled = true;
-    EXPECT_FALSE(covers(fogged));
-    RenderState replaced = state;
-    replaced.fragment.tex_env[0].mode = TexEnvMode::Decal;
-    EXPECT_FALSE(covers(replaced));
+    EXPECT_TRUE(covers(blended));
+    RenderState decal = state;
+    decal.fragment.tex_env[0].mode = TexEnvMode::Decal;
+    EXPECT_FALSE(covers(decal));
+    RenderState stencil = state;
+    stencil.fragment.stencil.enabled = true;
+    FramebufferConfig with_stencil{16, 16, PixelFormat::Rgba8};
+    with_stencil.stencil_bits = 8;
+    EXPECT_FALSE(make_fragment_program(stencil, stencil.key(), lay, Framebuffer(with_stencil),
+                                       FragmentOptions{})
+                     .span_chain.on);
+    RenderState masked = state;
+    masked.fragment.color_mask = {true, false, true, true};
+    EXPECT_FALSE(covers(masked));
+    RenderState logic = state;
+    logic.fragment.logic_op_enabled = true;
+    EXPECT_FALSE(covers(logic));
 }
 
 } // namespace
