@@ -521,6 +521,167 @@ static void state_changes_frame(int size) {
     }
 }
 
+/* --- fragment workloads of issue 12: overdraw, alpha test, blending, two units, stencil ------- */
+
+/* Twelve tilted full-screen smooth layers (LESS), drawn in the order given. */
+static void overdraw_layers(int back_to_front) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (int i = 0; i < 12; ++i) {
+        const int layer = back_to_front ? i : 11 - i; /* layer 0 is the farthest */
+        const float z = -0.9f + 0.15f * (float)layer, tilt = 0.04f * (float)(layer % 3);
+        glBegin(GL_QUADS);
+        glColor3f(0.08f * (float)layer, 0.3f, 0.9f - 0.05f * (float)layer);
+        glVertex3f(-1, -1, z - tilt);
+        glColor3f(0.9f, 0.07f * (float)layer, 0.2f);
+        glVertex3f(1, -1, z + tilt);
+        glColor3f(0.3f, 0.9f, 0.06f * (float)layer);
+        glVertex3f(1, 1, z + tilt);
+        glColor3f(0.5f, 0.5f, 0.5f);
+        glVertex3f(-1, 1, z - tilt);
+        glEnd();
+    }
+}
+static void overdraw_setup(int size) {
+    begin_view(size, 1);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+}
+static void overdraw_back_to_front_frame(int size) {
+    (void)size;
+    overdraw_layers(1);
+}
+static void overdraw_front_to_back_frame(int size) {
+    (void)size;
+    overdraw_layers(0);
+}
+
+/* A floor and a wall receding into the distance: mipmapped, LINEAR_MIPMAP_LINEAR, MODULATE,
+ * alpha test. */
+static void alpha_tested_setup(int size) {
+    textured_setup(size);
+    glEnable(GL_DEPTH_TEST);
+    glAlphaFunc(GL_GREATER, 0.55f);
+    glEnable(GL_ALPHA_TEST);
+}
+static void alpha_tested_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColor4f(1, 1, 1, 1);
+    glBegin(GL_QUADS); /* the floor */
+    glTexCoord2f(0, 0);
+    glVertex3f(-4, -1, -1);
+    glTexCoord2f(8, 0);
+    glVertex3f(4, -1, -1);
+    glTexCoord2f(8, 16);
+    glVertex3f(4, -1, -19);
+    glTexCoord2f(0, 16);
+    glVertex3f(-4, -1, -19);
+    glEnd();
+    glBegin(GL_QUADS); /* the wall */
+    glTexCoord2f(0, 0);
+    glVertex3f(-4, -1, -19);
+    glTexCoord2f(8, 0);
+    glVertex3f(4, -1, -19);
+    glTexCoord2f(8, 4);
+    glVertex3f(4, 3, -19);
+    glTexCoord2f(0, 4);
+    glVertex3f(-4, 3, -19);
+    glEnd();
+}
+
+/* Blending only: eight full-screen SRC_ALPHA / ONE_MINUS_SRC_ALPHA smooth layers, no depth. */
+static void blend_only_setup(int size) {
+    begin_view(size, 1);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_BLEND);
+}
+static void blend_only_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (int layer = 0; layer < 8; ++layer) {
+        glBegin(GL_QUADS);
+        glColor4f(0.1f * (float)layer, 0.2f, 0.9f, 0.3f);
+        glVertex2f(-1, -1);
+        glColor4f(0.9f, 0.1f * (float)layer, 0.2f, 0.6f);
+        glVertex2f(1, -1);
+        glColor4f(0.3f, 0.9f, 0.1f * (float)layer, 0.45f);
+        glVertex2f(1, 1);
+        glColor4f(0.5f, 0.5f, 0.5f, 0.2f);
+        glVertex2f(-1, 1);
+        glEnd();
+    }
+}
+
+/* Two texture units: the trilinear texture MODULATEd on unit 0, a 64x64 LINEAR one ADDed on
+ * unit 1 (GL 1.3 multitexture). */
+static void two_units_setup(int size) {
+    textured_setup(size);
+    enum { T = 64 };
+    static unsigned char texels[T * T * 4];
+    for (int i = 0; i < T * T; ++i) {
+        texels[i * 4 + 0] = (unsigned char)((i * 7) & 0x3F);
+        texels[i * 4 + 1] = (unsigned char)((i / T) & 0x3F);
+        texels[i * 4 + 2] = (unsigned char)((i % T) & 0x3F);
+        texels[i * 4 + 3] = 255;
+    }
+    GLuint second;
+    glGenTextures(1, &second);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, second);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, T, T, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
+}
+static void two_units_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (int layer = 0; layer < 4; ++layer) {
+        const float z = -1.0f - 0.1f * (float)layer, reps = 2.0f + (float)layer;
+        glBegin(GL_QUADS);
+        glColor4f(1.0f, 0.9f, 0.8f, 0.6f);
+        glMultiTexCoord2f(GL_TEXTURE0, 0, 0);
+        glMultiTexCoord2f(GL_TEXTURE1, 0, 0);
+        glVertex3f(-1.5f, -1.5f, z - 2.0f);
+        glMultiTexCoord2f(GL_TEXTURE0, reps, 0);
+        glMultiTexCoord2f(GL_TEXTURE1, 3, 0);
+        glVertex3f(1.5f, -1.5f, z - 2.0f);
+        glMultiTexCoord2f(GL_TEXTURE0, reps, reps);
+        glMultiTexCoord2f(GL_TEXTURE1, 3, 3);
+        glVertex3f(1.5f, 1.5f, z);
+        glMultiTexCoord2f(GL_TEXTURE0, 0, reps);
+        glMultiTexCoord2f(GL_TEXTURE1, 0, 3);
+        glVertex3f(-1.5f, 1.5f, z);
+        glEnd();
+    }
+}
+
+/* A stencil pass: colour writes off, INCR on the front faces and DECR on the back ones of eight
+ * overlapping full-screen quads (a shadow-volume count). */
+static void stencil_pass_setup(int size) {
+    begin_view(size, 1);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+}
+static void stencil_pass_frame(int size) {
+    (void)size;
+    glClear(GL_STENCIL_BUFFER_BIT);
+    for (int layer = 0; layer < 8; ++layer) {
+        const int front = layer % 2 == 0;
+        glStencilOp(GL_KEEP, GL_KEEP, front ? GL_INCR : GL_DECR);
+        const float d = 0.05f * (float)layer;
+        glBegin(GL_QUADS);
+        glVertex2f(-1 + d, -1);
+        glVertex2f(1, -1 + d);
+        glVertex2f(1 - d, 1);
+        glVertex2f(-1, 1 - d);
+        glEnd();
+    }
+}
+
 static const Workload workloads[] = {
     {"lit_spheres", "36 spheres x 1536 triangles, 2 lights, colour material, display list",
      lit_spheres_setup, lit_spheres_frame, 0},
@@ -532,6 +693,19 @@ static const Workload workloads[] = {
      textured_fog_blend_frame, 0},
     {"small_triangles", "40000 3-pixel triangles from client vertex arrays, depth test",
      small_triangles_setup, small_triangles_frame, 0},
+    /* Fragment workloads (issue 12). */
+    {"overdraw_back_to_front", "12 tilted full-screen smooth layers, depth LESS, back to front",
+     overdraw_setup, overdraw_back_to_front_frame, 0},
+    {"overdraw_front_to_back", "the same front to back (most fragments fail the depth test)",
+     overdraw_setup, overdraw_front_to_back_frame, 0},
+    {"alpha_tested_mipmap", "floor and wall, 256^2 trilinear texture, MODULATE, alpha test",
+     alpha_tested_setup, alpha_tested_frame, 0},
+    {"blend_only", "8 full-screen smooth layers, SRC_ALPHA blending, no depth", blend_only_setup,
+     blend_only_frame, 0},
+    {"two_units", "textured + a second unit ADDing a 64^2 LINEAR texture", two_units_setup,
+     two_units_frame, 0},
+    {"stencil_pass", "8 full-screen quads, colour off, stencil INCR / DECR", stencil_pass_setup,
+     stencil_pass_frame, 0},
     /* Fixed costs and data paths (docs/performance.md's second table). */
     {"clear", "glClear(COLOR+DEPTH) of a 1024^2 RGBA8 + depth buffer", clear_setup, clear_frame,
      1024},
@@ -566,7 +740,8 @@ static unsigned long checksum(const unsigned char* buffer, int size) {
 static int run(const Workload* w, int size, double seconds) {
     if (w->fixed_size) size = w->fixed_size;
     OSMesaContext ctx =
-        OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, w->frame == accum_frame ? 16 : 0, NULL);
+        OSMesaCreateContextExt(OSMESA_RGBA, 24, w->frame == stencil_pass_frame ? 8 : 0,
+                               w->frame == accum_frame ? 16 : 0, NULL);
     unsigned char* buffer = malloc((size_t)size * (size_t)size * 4);
     if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, size, size)) {
         fprintf(stderr, "gl_workloads: could not create a %dx%d RGBA OSMesa context\n", size, size);

@@ -5,12 +5,14 @@
 //   final_lod and the level / filter choice (fast_sampler.cpp at_lambda, in float where the
 //   double of the reference is exact); each level: u = double(s) * w (- 0.5), floor, frac in
 //   double to float, wrap; texels gathered and lerped a + f * (b - a); the environment
-//   saturated; colour sum; fog; the alpha test on unorm8 codes; [late depth]; the RGBA8 codes
+//   saturated; colour sum; fog; the alpha test on unorm8 codes; [stencil and depth, or late
+//   depth]; the RGBA8 codes
 //   of store_rgba8, blended as blend_fixed<8> (products exact in 32-bit lanes, one rounding).
 #include "chain_span_kernel.hpp"
 
 #include "candela/dither.hpp"
 #include "candela/fog.hpp"
+#include "candela/fragment_tests.hpp"
 #include "candela/lod_math.hpp"
 #include "fragment_program.hpp"
 #include "triangle_span.hpp"
@@ -404,6 +406,56 @@ HWY_INLINE Codes Unpack(VI pixels) {
              hn::BitCast(di, hn::ShiftRight<24>(hn::BitCast(DU(), pixels)))}};
 }
 
+// stencil_op_value on an 8-bit buffer.
+HWY_INLINE VI StencilOpValue(StencilOp op, VI s, std::int32_t ref) {
+    const DI di;
+    const VI one = hn::Set(di, 1), max = hn::Set(di, 255);
+    switch (op) {
+    case StencilOp::Keep:
+        return s;
+    case StencilOp::Zero:
+        return hn::Zero(di);
+    case StencilOp::Replace:
+        return hn::Set(di, ref);
+    case StencilOp::Incr:
+        return hn::Min(hn::Add(s, one), max);
+    case StencilOp::Decr:
+        return hn::Max(hn::Sub(s, one), hn::Zero(di));
+    case StencilOp::Invert:
+        return hn::Xor(s, max);
+    case StencilOp::IncrWrap:
+        return hn::And(hn::Add(s, one), max);
+    case StencilOp::DecrWrap:
+        return hn::And(hn::Sub(s, one), max);
+    }
+    return s;
+}
+
+// stencil_depth_stage on one row of a step: the stencil test (ref func stored, both masked),
+// the depth test for the lanes that pass it, each live lane's stencil updated by the operation
+// its outcomes select through the write mask. Returns the lanes that pass both.
+HWY_INLINE MI StencilDepthStep(const StencilFace& f, const TriangleSetup& tri, double zy, VD fx_lo,
+                               VD fx_hi, const FragmentProgram& p, MI live, std::uint8_t* stencil,
+                               std::uint32_t* depth) {
+    const DI di;
+    const hn::Rebind<std::uint8_t, DI> d8;
+    const VI stored = hn::PromoteTo(di, hn::LoadU(d8, stencil));
+    const auto ref = static_cast<std::int32_t>(stencil_reference(f, 8));
+    const VI value_mask = hn::Set(di, static_cast<std::int32_t>(f.value_mask & 0xFFu));
+    const MI spass = hn::And(live, DepthPasses(f.func, hn::And(hn::Set(di, ref), value_mask),
+                                               hn::And(stored, value_mask)));
+    const MI dpass = p.depth_on ? DepthStep(tri, zy, fx_lo, fx_hi, static_cast<double>(p.depth_max),
+                                            p.depth_func, p.depth_write, spass, depth)
+                                : spass;
+    const VI value = hn::IfThenElse(dpass, StencilOpValue(f.depth_pass, stored, ref),
+                                    hn::IfThenElse(spass, StencilOpValue(f.depth_fail, stored, ref),
+                                                   StencilOpValue(f.fail, stored, ref)));
+    const VI write = hn::Set(di, static_cast<std::int32_t>(f.write_mask & 0xFFu));
+    const VI updated = hn::Or(hn::And(value, write), hn::AndNot(write, stored));
+    hn::StoreU(hn::DemoteTo(d8, hn::IfThenElse(live, updated, stored)), d8, stencil);
+    return dpass;
+}
+
 // One pixel row of a step: where it is, what it covers, its texture coordinates.
 struct Row {
     bool active = false; // inside the triangle's rectangle (its memory may be touched)
@@ -544,12 +596,20 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                         hn::And(row.live, DepthPasses(p.alpha.func, alpha, hn::Set(di, alpha_ref)));
                     if (hn::AllFalse(di, row.live)) continue;
                 }
+                if (chain.stencil) {
+                    row.live = StencilDepthStep(
+                        p.stencil.face(tri.front_facing), tri, row.zy, fx_lo, fx_hi, p, row.live,
+                        ctx.target->stencil_row(row.y) + start,
+                        p.depth_on ? ctx.target->depth_row(row.y) + start : nullptr);
+                    if (hn::AllFalse(di, row.live)) continue;
+                }
                 if (chain.late_depth) {
                     row.live =
                         DepthStep(tri, row.zy, fx_lo, fx_hi, depth_max, p.depth_func, p.depth_write,
                                   row.live, ctx.target->depth_row(row.y) + start);
                     if (hn::AllFalse(di, row.live)) continue;
                 }
+                if (!chain.store) continue;
                 Rgba8* pixels_at = ctx.target->color_row(row.y) + start;
                 Codes src{{Unorm8(c.r), Unorm8(c.g), Unorm8(c.b), alpha}};
                 if (chain.blend) {

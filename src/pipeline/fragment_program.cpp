@@ -306,7 +306,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     const FragmentState& f = state.fragment;
     const auto shade = static_cast<ShadeModel>(key.shade);
     if (shade == ShadeModel::Phong || p.format == nullptr ||
-        p.format->format != PixelFormat::Rgba8 || !p.mask.all() || p.dither ||
+        p.format->format != PixelFormat::Rgba8 || !(p.mask.all() || p.mask.none()) || p.dither ||
         (p.depth_on && p.depth_max == kDepth32FMax))
         return c;
     c.textured = p.active_count == 1;
@@ -340,10 +340,13 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
                                                 : SpanChain::Fog::Exp2;
     }
     c.alpha_test = p.alpha_bits == 8 && next(&alpha_stage<true>);
-    c.late_depth = p.depth_on && !c.early_depth && next(depth);
-    if (p.depth_on && !c.early_depth && !c.late_depth) return c;
-    c.blend = next(&store_rgba8<StoreMode::BlendFixed>);
-    if (!c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
+    c.stencil = p.stencil_on && next(stencil_depth_stage_fn(p.depth_on));
+    if (p.stencil_on && !c.stencil) return c;
+    c.late_depth = !c.stencil && p.depth_on && !c.early_depth && next(depth);
+    if (p.depth_on && !c.early_depth && !c.late_depth && !c.stencil) return c;
+    c.store = !p.mask.none();
+    c.blend = c.store && next(&store_rgba8<StoreMode::BlendFixed>);
+    if (c.store && !c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
     c.on = i == p.stage_count;
     return c;
 }

@@ -40,6 +40,8 @@ struct SpanChain {
     bool color_sum = false; // the secondary colour is added after texturing
     Fog fog = Fog::None;
     bool alpha_test = false; // in 8-bit fixed point (alpha_test_fixed)
+    bool stencil = false;    // the stencil test with the depth test (when on), 8-bit buffer
+    bool store = true;       // false: colour writes are masked off entirely
     bool blend = false;      // blend_fixed<8>, else the colour replaces the pixel
 };
 

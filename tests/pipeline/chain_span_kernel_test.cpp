@@ -3,9 +3,10 @@
 // mode (the kernel takes REPLACE and MODULATE, the others check the routing), random perspective
 // triangles with texture coordinates from tiny to beyond the kernel's 32-bit range (those steps
 // take the reference), colour sum, every fog mode per fragment and per vertex, the alpha test,
-// every blend factor and equation, depth tests early and late on 16- and 24-bit buffers of random
-// contents, flat and smooth colours, untextured draws. Colour and depth planes must be
-// memcmp-identical, on every compiled Highway target.
+// every blend factor and equation, two-sided stencil with every function and operation and
+// masks (with colour writes off too), depth tests early and late on 16- and 24-bit buffers of
+// random contents, flat and smooth colours, untextured draws. Colour, depth and stencil planes
+// must be identical, on every compiled Highway target.
 #include "every_simd_target.hpp"
 #include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
@@ -74,6 +75,9 @@ void fill_random(Framebuffer& fb, std::mt19937& rng) {
         for (int i = 0; i < fb.width() * 4; ++i) c[i] = static_cast<std::uint8_t>(rng());
         std::uint32_t* d = fb.depth_row(y);
         for (int x = 0; x < fb.width(); ++x) d[x] = static_cast<std::uint32_t>(rng() % (max + 1));
+        std::uint8_t* st = fb.stencil_row(y);
+        for (int x = 0; x < fb.width(); ++x) // mostly a few values, so tests hit equality
+            st[x] = static_cast<std::uint8_t>(rng() % 4 ? rng() % 3 : rng());
     }
 }
 
@@ -88,6 +92,8 @@ std::string first_difference(const Framebuffer& a, const Framebuffer& b) {
                        std::to_string(q.g) + " " + std::to_string(q.b) + " " + std::to_string(q.a);
             if (a.depth(x, y) != b.depth(x, y))
                 return "depth at " + std::to_string(x) + "," + std::to_string(y);
+            if (a.stencil(x, y) != b.stencil(x, y))
+                return "stencil at " + std::to_string(x) + "," + std::to_string(y);
         }
     return "";
 }
@@ -120,6 +126,19 @@ void random_fragment_ops(Random& r, RenderState& state) {
         f.blend.set_color({r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1)});
     }
     state.color_sum.enabled = r.pick(3) == 0;
+    if (r.pick(3) == 0) {
+        f.stencil.enabled = true;
+        for (StencilFace* face : {&f.stencil.front, &f.stencil.back}) {
+            face->func = static_cast<CompareFunc>(r.pick(8));
+            face->ref = r.pick(300) - 20;
+            face->value_mask = r.pick(2) ? ~0u : static_cast<std::uint32_t>(r.pick(256));
+            face->write_mask = r.pick(2) ? ~0u : static_cast<std::uint32_t>(r.pick(256));
+            face->fail = static_cast<StencilOp>(r.pick(8));
+            face->depth_fail = static_cast<StencilOp>(r.pick(8));
+            face->depth_pass = static_cast<StencilOp>(r.pick(8));
+        }
+        if (r.pick(2) == 0) f.color_mask = {false, false, false, false}; // a stencil pass
+    }
 }
 
 // One seed: a texture and state, a buffer, triangles drawn by both routines tile by tile.
@@ -161,6 +180,7 @@ int run(unsigned seed) {
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
     FramebufferConfig cfg{w, h, PixelFormat::Rgba8};
     cfg.depth_bits = r.pick(3) == 0 ? 16 : 24;
+    cfg.stencil_bits = 8;
     Framebuffer fast(cfg);
     fill_random(fast, r.rng);
     Framebuffer ref(fast);
@@ -194,7 +214,8 @@ int run(unsigned seed) {
             v[i].slots = slots[i];
         }
         TriangleSetup t;
-        if (!setup_triangle(v[0], v[1], v[2], lay, 0, true, slots[2], ctx.bounds, t)) continue;
+        const bool front = r.pick(3) != 0; // the stencil faces
+        if (!setup_triangle(v[0], v[1], v[2], lay, 0, front, slots[2], ctx.bounds, t)) continue;
         FragmentQuad qf, qr;
         for (int ty = 0; ty < h; ty += tile)
             for (int tx = 0; tx < w; tx += tile) {
@@ -253,9 +274,9 @@ TEST(ChainSpanKernel, CoversOnlyTheChainsItImplements) {
     stencil.fragment.stencil.enabled = true;
     FramebufferConfig with_stencil{16, 16, PixelFormat::Rgba8};
     with_stencil.stencil_bits = 8;
-    EXPECT_FALSE(make_fragment_program(stencil, stencil.key(), lay, Framebuffer(with_stencil),
-                                       FragmentOptions{})
-                     .span_chain.on);
+    EXPECT_TRUE(make_fragment_program(stencil, stencil.key(), lay, Framebuffer(with_stencil),
+                                      FragmentOptions{})
+                    .span_chain.on);
     RenderState masked = state;
     masked.fragment.color_mask = {true, false, true, true};
     EXPECT_FALSE(covers(masked));
