@@ -18,6 +18,7 @@
 #include "triangle_span.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -259,7 +260,7 @@ struct Color {
     VF r, g, b, a;
 };
 
-// FastTexEnv's one unit: REPLACE or MODULATE of TEXTURE / PREVIOUS, saturated.
+// One FastTexEnv unit: REPLACE, MODULATE or ADD of TEXTURE / PREVIOUS, saturated.
 HWY_INLINE Color TexEnv(const FastTexEnv::Unit& u, const Texel& t, const Color& prev) {
     const DF df;
     const auto pick = [](bool texture, VF tv, VF pv) { return texture ? tv : pv; };
@@ -271,13 +272,19 @@ HWY_INLINE Color TexEnv(const FastTexEnv::Unit& u, const Texel& t, const Color& 
         c.r = Clamp01(df, hn::Mul(r0, pick(u.rgb_src_texture[1], t.r, prev.r)));
         c.g = Clamp01(df, hn::Mul(g0, pick(u.rgb_src_texture[1], t.g, prev.g)));
         c.b = Clamp01(df, hn::Mul(b0, pick(u.rgb_src_texture[1], t.b, prev.b)));
+    } else if (u.rgb_add) {
+        c.r = Clamp01(df, hn::Add(r0, pick(u.rgb_src_texture[1], t.r, prev.r)));
+        c.g = Clamp01(df, hn::Add(g0, pick(u.rgb_src_texture[1], t.g, prev.g)));
+        c.b = Clamp01(df, hn::Add(b0, pick(u.rgb_src_texture[1], t.b, prev.b)));
     } else {
         c.r = Clamp01(df, r0);
         c.g = Clamp01(df, g0);
         c.b = Clamp01(df, b0);
     }
     const VF a0 = pick(u.alpha_src_texture[0], t.a, prev.a);
-    c.a = u.alpha_modulate ? Clamp01(df, hn::Mul(a0, pick(u.alpha_src_texture[1], t.a, prev.a)))
+    const VF a1 = pick(u.alpha_src_texture[1], t.a, prev.a);
+    c.a = u.alpha_modulate ? Clamp01(df, hn::Mul(a0, a1))
+          : u.alpha_add    ? Clamp01(df, hn::Add(a0, a1))
                            : Clamp01(df, a0);
     return c;
 }
@@ -463,7 +470,8 @@ struct Row {
     float gy = 0;
     double zy = 0;
     MI live;
-    VF rw, s, t;
+    VF rw;
+    VF s[kMaxTextureUnits], t[kMaxTextureUnits]; // per texture unit: (s, t) / q
 };
 
 void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const DrawContext& ctx,
@@ -476,9 +484,11 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
     const int lanes = static_cast<int>(hn::Lanes(df));
     const FragmentProgram& p = *ctx.program;
     const SpanChain& chain = p.span_chain;
-    const ActiveTexture& unit = p.active[0];
-    const FastSampler::Prepared sp =
-        chain.textured ? unit.sampler.prepared_state() : FastSampler::Prepared{};
+    const int units = chain.units;
+    std::array<FastSampler::Prepared, kMaxTextureUnits> prepared{};
+    for (int u = 0; u < units; ++u)
+        prepared[static_cast<std::size_t>(u)] =
+            p.active[static_cast<std::size_t>(u)].sampler.prepared_state();
     const RasterLayout& lay = ctx.raster;
     const int interp = lay.interp;
     const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
@@ -526,20 +536,25 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                                ? hn::FirstN(di, 0)
                                : hn::And(hn::Gt(px, hn::Set(di, std::max(x, sp_row.x0) - 1)),
                                          hn::Lt(px, hn::Set(di, sp_row.x1)));
-                if (!chain.textured) continue;
-                const VF inv = hn::Div(hn::Set(df, 1.0f),
-                                       Attribute(tri, interp, unit.attr + 3, gx, row.gy, row.rw));
-                row.s = hn::Mul(Attribute(tri, interp, unit.attr, gx, row.gy, row.rw), inv);
-                row.t = hn::Mul(Attribute(tri, interp, unit.attr + 1, gx, row.gy, row.rw), inv);
-                // Texel indices are 32-bit here: a live coordinate this large takes the
-                // reference (non-finite ones are 0 there, as here).
-                const VF limit = hn::Set(df, 65536.0f);
-                const auto large = [&](VF c) {
-                    const VF a = hn::Abs(c);
-                    return hn::And(hn::Lt(a, hn::Set(df, HUGE_VALF)), hn::Not(hn::Lt(a, limit)));
-                };
-                const MF big = hn::Or(large(row.s), large(row.t));
-                too_large |= !hn::AllFalse(di, hn::And(row.live, hn::RebindMask(di, big)));
+                for (int u = 0; u < units; ++u) {
+                    const int a = p.active[static_cast<std::size_t>(u)].attr;
+                    const VF inv = hn::Div(hn::Set(df, 1.0f),
+                                           Attribute(tri, interp, a + 3, gx, row.gy, row.rw));
+                    const VF s = hn::Mul(Attribute(tri, interp, a, gx, row.gy, row.rw), inv);
+                    const VF t = hn::Mul(Attribute(tri, interp, a + 1, gx, row.gy, row.rw), inv);
+                    row.s[u] = s;
+                    row.t[u] = t;
+                    // Texel indices are 32-bit here: a live coordinate this large takes the
+                    // reference (non-finite ones are 0 there, as here).
+                    const VF limit = hn::Set(df, 65536.0f);
+                    const auto large = [&](VF c) {
+                        const VF m = hn::Abs(c);
+                        return hn::And(hn::Lt(m, hn::Set(df, HUGE_VALF)),
+                                       hn::Not(hn::Lt(m, limit)));
+                    };
+                    const MF big = hn::Or(large(s), large(t));
+                    too_large |= !hn::AllFalse(di, hn::And(row.live, hn::RebindMask(di, big)));
+                }
             }
             if (too_large) {
                 reference(tri, clip_rect(PixelRect{x, y, start + lanes, y + 2}, r), ctx, q);
@@ -555,13 +570,18 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
 
             // Lane differences: a quad's row difference is odd lane - even lane, its column
             // difference is the upper row - the lower one.
-            VF lambda[2] = {hn::Zero(df), hn::Zero(df)};
-            if (chain.textured && !sp.mag_is_min) {
-                const VF dsy = hn::Sub(rows[1].s, rows[0].s), dty = hn::Sub(rows[1].t, rows[0].t);
-                for (int j = 0; j < 2; ++j)
-                    lambda[j] = LambdaBase(
-                        sp, hn::Sub(hn::DupOdd(rows[j].s), hn::DupEven(rows[j].s)),
-                        hn::Sub(hn::DupOdd(rows[j].t), hn::DupEven(rows[j].t)), dsy, dty);
+            VF lambda[2][kMaxTextureUnits];
+            for (int u = 0; u < units; ++u) {
+                const FastSampler::Prepared& sp = prepared[static_cast<std::size_t>(u)];
+                lambda[0][u] = lambda[1][u] = hn::Zero(df);
+                if (sp.mag_is_min) continue;
+                const VF dsy = hn::Sub(rows[1].s[u], rows[0].s[u]);
+                const VF dty = hn::Sub(rows[1].t[u], rows[0].t[u]);
+                for (int j = 0; j < 2; ++j) {
+                    const VF s = rows[j].s[u], t = rows[j].t[u];
+                    lambda[j][u] = LambdaBase(sp, hn::Sub(hn::DupOdd(s), hn::DupEven(s)),
+                                              hn::Sub(hn::DupOdd(t), hn::DupEven(t)), dsy, dty);
+                }
             }
             for (int j = 0; j < 2; ++j) {
                 Row& row = rows[j];
@@ -572,8 +592,11 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                 };
                 Color c{attribute(lay.primary), attribute(lay.primary + 1),
                         attribute(lay.primary + 2), attribute(lay.primary + 3)};
-                if (chain.textured)
-                    c = TexEnv(chain.env, AtLambda(sp, row.live, lambda[j], row.s, row.t), c);
+                for (int u = 0; u < units; ++u) // the environment chain, unit by unit
+                    c = TexEnv(chain.env[static_cast<std::size_t>(u)],
+                               AtLambda(prepared[static_cast<std::size_t>(u)], row.live,
+                                        lambda[j][u], row.s[u], row.t[u]),
+                               c);
                 if (chain.color_sum) { // color_sum: RGB plus the secondary colour
                     const auto sum = [&](VF v, int k) {
                         const VF t = hn::Add(v, attribute(lay.secondary + k));

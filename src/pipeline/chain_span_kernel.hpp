@@ -1,11 +1,11 @@
 #pragma once
 // The span chain kernel: the general path's common chains in SIMD. It covers every chain of the
 // form (FragmentProgram::span_chain says when)
-//   [early depth] -> flat or smooth shading [+ secondary colour] -> [one unit's 2D texture
-//   through a REPLACE / MODULATE environment] -> [colour sum] -> [fog] -> [alpha test]
+//   [early depth] -> flat or smooth shading [+ secondary colour] -> [2D textures on any units,
+//   each through a REPLACE / MODULATE / ADD environment] -> [colour sum] -> [fog] -> [alpha test]
 //   -> [stencil test with the depth test, 8-bit stencil, or late depth] -> the RGBA8 store
 //   (replacing or blending in exact 8-bit arithmetic, or none with every colour masked off),
-// the texture any FastSampler prepares (REPEAT on power-of-two levels or CLAMP_TO_EDGE, every
+// each texture one FastSampler prepares (REPEAT on power-of-two levels or CLAMP_TO_EDGE, every
 // filter, all levels). It draws a quad row (two pixel rows) at a time, a vector of pixels per
 // row per step, so a step holds whole 2x2 quads and the LOD's derivatives are lane differences,
 // as the reference takes them from its quads. Every lane repeats the reference's operations in

@@ -309,19 +309,22 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
         p.format->format != PixelFormat::Rgba8 || !(p.mask.all() || p.mask.none()) || p.dither ||
         (p.depth_on && p.depth_max == kDepth32FMax))
         return c;
-    c.textured = p.active_count == 1;
-    if (p.active_count > 1) return c;
-    if (c.textured) {
-        if (!p.active[0].sampler.prepared() || !p.fast_env.prepared() || p.fast_env.count() != 1)
-            return c;
-        c.env = p.fast_env.unit(0);
-        const FastSampler::Prepared sp = p.active[0].sampler.prepared_state();
+    // Textures: every sampling unit prepared, and the environment chain FastTexEnv's, unit for
+    // unit.
+    if (p.active_count > 0 && (!p.fast_env.prepared() || p.fast_env.count() != p.active_count))
+        return c;
+    for (int u = 0; u < p.active_count; ++u) {
+        const ActiveTexture& at = p.active[static_cast<std::size_t>(u)];
+        if (!at.sampler.prepared() || p.fast_env.unit(u).index != at.unit) return c;
+        c.env[static_cast<std::size_t>(u)] = p.fast_env.unit(u);
+        const FastSampler::Prepared sp = at.sampler.prepared_state();
         const int last = uses_mipmaps(sp.min_filter) ? sp.q : sp.base;
         for (int k = sp.base; k <= last; ++k) { // repeat wraps by masks: power-of-two sizes
             const FastSampler::Level& l = (*sp.levels)[static_cast<std::size_t>(k)];
             if ((sp.repeat_s && l.mask_w < 0) || (sp.repeat_t && l.mask_h < 0)) return c;
         }
     }
+    c.units = p.active_count;
     int i = 0;
     const auto next = [&p, &i](QuadFn fn) {
         if (i < p.stage_count && p.stages[static_cast<std::size_t>(i)] == fn) return ++i, true;
@@ -330,7 +333,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     const QuadFn depth = p.depth_on ? depth_stage_fn(p.depth_func, p.depth_write) : nullptr;
     c.early_depth = p.depth_on && next(depth);
     if (!next(shade_fn(shade, key.color_sum))) return c;
-    if (c.textured && !next(&texture_stage)) return c;
+    if (c.units > 0 && !next(&texture_stage)) return c;
     c.color_sum = next(&color_sum_stage);
     if (f.fog.enabled) {
         if (!next(key.fog_per_vertex ? &fog_stage<true> : &fog_stage<false>)) return c;

@@ -35,8 +35,8 @@ struct SpanChain {
     enum class Fog { None, PerVertex, Linear, Exp, Exp2 };
     bool on = false;
     bool early_depth = false, late_depth = false;
-    bool textured = false;
-    FastTexEnv::Unit env;   // the texture unit's REPLACE / MODULATE and their sources
+    int units = 0; // texture units sampled (the program's active ones, in order)
+    std::array<FastTexEnv::Unit, kMaxTextureUnits> env{}; // each one's REPLACE / MODULATE / ADD
     bool color_sum = false; // the secondary colour is added after texturing
     Fog fog = Fog::None;
     bool alpha_test = false; // in 8-bit fixed point (alpha_test_fixed)

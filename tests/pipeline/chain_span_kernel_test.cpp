@@ -1,12 +1,12 @@
 // The span chain kernel against the quad chain it replaces: random mipmapped textures (power of
-// two to repeat, any size to clamp), every filter pair, LOD bias and clamps, every environment
-// mode (the kernel takes REPLACE and MODULATE, the others check the routing), random perspective
-// triangles with texture coordinates from tiny to beyond the kernel's 32-bit range (those steps
-// take the reference), colour sum, every fog mode per fragment and per vertex, the alpha test,
-// every blend factor and equation, two-sided stencil with every function and operation and
-// masks (with colour writes off too), depth tests early and late on 16- and 24-bit buffers of
-// random contents, flat and smooth colours, untextured draws. Colour, depth and stencil planes
-// must be identical, on every compiled Highway target.
+// two to repeat, any size to clamp), every filter pair, LOD bias and clamps, one or two units,
+// every environment mode (the kernel takes REPLACE and MODULATE, the others check the routing),
+// random perspective triangles with texture coordinates from tiny to beyond the kernel's 32-bit
+// range (those steps take the reference), colour sum, every fog mode per fragment and per vertex,
+// the alpha test, every blend factor and equation, two-sided stencil with every function and
+// operation and masks (with colour writes off too), depth tests early and late on 16- and 24-bit
+// buffers of random contents, flat and smooth colours, untextured draws. Colour, depth and stencil
+// planes must be identical, on every compiled Highway target.
 #include "every_simd_target.hpp"
 #include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
@@ -155,6 +155,13 @@ int run(unsigned seed) {
                                      TexEnvMode::Blend, TexEnvMode::Add};
         state.fragment.tex_env[0].mode = r.pick(3) ? TexEnvMode::Modulate : modes[r.pick(5)];
     }
+    const bool two_units = textured && r.pick(3) == 0;
+    if (two_units) { // a second unit, REPLACE or MODULATE mostly (ADD checks the routing)
+        state.texture_units[1].enabled = true;
+        state.fragment.textures[1].texture = random_texture(r, r.pick(3) != 0);
+        const TexEnvMode modes[3] = {TexEnvMode::Modulate, TexEnvMode::Replace, TexEnvMode::Add};
+        state.fragment.tex_env[1].mode = modes[r.pick(3)];
+    }
     random_fragment_ops(r, state);
     if (r.pick(4) == 0) state.fragment.textures[0].lod_bias = r.uniform(-1, 1);
     state.depth.test_enabled = r.pick(3) != 0;
@@ -165,16 +172,17 @@ int run(unsigned seed) {
     state.clamp_vertex_color = r.pick(4) != 0;
     const StateKey key = state.key();
 
-    // Raster attributes: texture strq and the fog coordinate interpolated, the colours
+    // Raster attributes: two units' strq and the fog coordinate interpolated, the colours
     // interpolated or flat.
     RasterLayout lay;
     lay.tex[0] = textured ? 0 : -1;
-    lay.fog = 4;
-    lay.primary = 5;
-    lay.secondary = 9;
-    lay.interp = flat ? 5 : 13;
+    lay.tex[1] = two_units ? 4 : -1;
+    lay.fog = 8;
+    lay.primary = 9;
+    lay.secondary = 13;
+    lay.interp = flat ? 9 : 17;
     lay.flat = flat ? 8 : 0;
-    for (std::size_t k = 0; k < 13; ++k)
+    for (std::size_t k = 0; k < 17; ++k)
         lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(4 + k);
 
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
@@ -194,19 +202,22 @@ int run(unsigned seed) {
     const int tile = std::array<int, 4>{5, 8, 16, 64}[static_cast<std::size_t>(r.pick(4))];
     const float range = std::array<float, 3>{1.5f, 8, 300}[static_cast<std::size_t>(r.pick(3))];
     for (int n = 0; n < 8; ++n) {
-        float slots[3][17];
+        float slots[3][21];
         WindowVertex v[3];
         for (int i = 0; i < 3; ++i) {
             slots[i][0] = slots[i][1] = slots[i][2] = 0;
             slots[i][3] = 1;
             const float inv_w = r.uniform(0.2f, 2.0f);
             // a / w as the vertex stage hands them over: strq, then rgba.
-            slots[i][4] = coordinate(r, range) * inv_w;
-            slots[i][5] = coordinate(r, range) * inv_w;
-            slots[i][6] = 0;
-            slots[i][7] = (r.pick(3) == 0 ? r.uniform(0.5f, 2.0f) : 1.0f) * inv_w;
-            slots[i][8] = r.uniform(-1.0f, 3.0f) * inv_w; // fog coordinate
-            for (int k = 9; k < 17; ++k) slots[i][k] = r.uniform(-0.2f, 1.2f);
+            for (int u = 0; u < 2; ++u) {
+                float* strq = slots[i] + 4 + 4 * u;
+                strq[0] = coordinate(r, range) * inv_w;
+                strq[1] = coordinate(r, range) * inv_w;
+                strq[2] = 0;
+                strq[3] = (r.pick(3) == 0 ? r.uniform(0.5f, 2.0f) : 1.0f) * inv_w;
+            }
+            slots[i][12] = r.uniform(-1.0f, 3.0f) * inv_w; // fog coordinate
+            for (int k = 13; k < 21; ++k) slots[i][k] = r.uniform(-0.2f, 1.2f);
             v[i].x = r.uniform(-0.3f, 1.3f) * static_cast<float>(w);
             v[i].y = r.uniform(-0.3f, 1.3f) * static_cast<float>(h);
             v[i].z = r.uniform(-0.05f, 1.05f);

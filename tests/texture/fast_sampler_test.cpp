@@ -245,10 +245,10 @@ TEST(FastTexEnv, MatchesApplyTextureEnvOnRandomChains) {
     EXPECT_GT(prepared, 2000);
 }
 
-TEST(FastTexEnv, PreparesTheLegacyReplaceAndModulateOnly) {
+TEST(FastTexEnv, PreparesTheLegacyReplaceModulateAndAddOnly) {
     for (BaseFormat f : {BaseFormat::Alpha, BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
                          BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba}) {
-        for (TexEnvMode m : {TexEnvMode::Replace, TexEnvMode::Modulate}) {
+        for (TexEnvMode m : {TexEnvMode::Replace, TexEnvMode::Modulate, TexEnvMode::Add}) {
             const ResolvedTexUnit u{true, reduce_legacy(m, f), {}};
             EXPECT_TRUE(FastTexEnv(std::span<const ResolvedTexUnit>(&u, 1)).prepared());
         }

@@ -17,12 +17,18 @@ bool plain_source(const CombineArg& a, bool& is_texture) {
 
 bool simple_unit(const CombinerSetup& s, FastTexEnv::Unit& u) {
     if (s.rgb_scale != CombineScale::One || s.alpha_scale != CombineScale::One) return false;
-    if (s.rgb_func != CombineFunc::Replace && s.rgb_func != CombineFunc::Modulate) return false;
-    if (s.alpha_func != CombineAlphaFunc::Replace && s.alpha_func != CombineAlphaFunc::Modulate)
+    if (s.rgb_func != CombineFunc::Replace && s.rgb_func != CombineFunc::Modulate &&
+        s.rgb_func != CombineFunc::Add)
+        return false;
+    if (s.alpha_func != CombineAlphaFunc::Replace && s.alpha_func != CombineAlphaFunc::Modulate &&
+        s.alpha_func != CombineAlphaFunc::Add)
         return false;
     u.rgb_modulate = s.rgb_func == CombineFunc::Modulate;
+    u.rgb_add = s.rgb_func == CombineFunc::Add;
     u.alpha_modulate = s.alpha_func == CombineAlphaFunc::Modulate;
-    const int rgb_args = u.rgb_modulate ? 2 : 1, alpha_args = u.alpha_modulate ? 2 : 1;
+    u.alpha_add = s.alpha_func == CombineAlphaFunc::Add;
+    const int rgb_args = u.rgb_modulate || u.rgb_add ? 2 : 1;
+    const int alpha_args = u.alpha_modulate || u.alpha_add ? 2 : 1;
     for (int i = 0; i < rgb_args; ++i) {
         const auto k = static_cast<std::size_t>(i);
         if (!plain_source(s.rgb_src[k], u.rgb_src_texture[k]) ||
@@ -68,6 +74,11 @@ Rgba FastTexEnv::apply_chain(const Rgba* texels, Rgba primary) const {
             color.r = saturate(r0.r * r1.r);
             color.g = saturate(r0.g * r1.g);
             color.b = saturate(r0.b * r1.b);
+        } else if (u.rgb_add) {
+            const Rgba& r1 = u.rgb_src_texture[1] ? t : prev;
+            color.r = saturate(r0.r + r1.r);
+            color.g = saturate(r0.g + r1.g);
+            color.b = saturate(r0.b + r1.b);
         } else {
             color.r = saturate(r0.r);
             color.g = saturate(r0.g);
@@ -76,6 +87,9 @@ Rgba FastTexEnv::apply_chain(const Rgba* texels, Rgba primary) const {
         if (u.alpha_modulate) {
             const Rgba& a1 = u.alpha_src_texture[1] ? t : prev;
             color.a = saturate(a0.a * a1.a);
+        } else if (u.alpha_add) {
+            const Rgba& a1 = u.alpha_src_texture[1] ? t : prev;
+            color.a = saturate(a0.a + a1.a);
         } else {
             color.a = saturate(a0.a);
         }

@@ -2,12 +2,12 @@
 // The texture environment chain specialized per draw for the common legacy setups (the fast
 // path of apply_texture_env, bit-identical to it).
 //
-// A unit qualifies when its resolved combiner is REPLACE or MODULATE for both RGB and alpha, reads
-// only TEXTURE and PREVIOUS with the plain operands (SRC_COLOR / SRC_ALPHA), at scale 1: that is
-// every legacy REPLACE and MODULATE reduction, for every base format. combine() then computes
-// saturate(1 * a0) or saturate(1 * (a0 * a1)) per channel, which is what this evaluates (1 * x
-// is x exactly). A chain with any other enabled unit is not prepared and the caller runs
-// apply_texture_env.
+// A unit qualifies when its resolved combiner is REPLACE, MODULATE or ADD for both RGB and alpha,
+// reads only TEXTURE and PREVIOUS with the plain operands (SRC_COLOR / SRC_ALPHA), at scale 1:
+// that is every legacy REPLACE, MODULATE and ADD reduction, for every base format. combine() then
+// computes saturate(1 * a0), saturate(1 * (a0 * a1)) or saturate(1 * (a0 + a1)) per channel,
+// which is what this evaluates (1 * x is x exactly). A chain with any other enabled unit is not
+// prepared and the caller runs apply_texture_env.
 
 #include "candela/saturate.hpp"
 #include "candela/texture_env.hpp"
@@ -38,9 +38,9 @@ class FastTexEnv {
     }
 
     struct Unit {
-        int index = 0;             // the texture unit
-        bool rgb_modulate = false; // else REPLACE
-        bool alpha_modulate = false;
+        int index = 0;                              // the texture unit
+        bool rgb_modulate = false, rgb_add = false; // neither: REPLACE
+        bool alpha_modulate = false, alpha_add = false;
         bool rgb_src_texture[2] = {true, true}; // source of argument 0 / 1: TEXTURE, else PREVIOUS
         bool alpha_src_texture[2] = {true, true};
     };
