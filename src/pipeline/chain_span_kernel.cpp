@@ -260,7 +260,7 @@ struct Color {
     VF r, g, b, a;
 };
 
-// One FastTexEnv unit: REPLACE, MODULATE or ADD of TEXTURE / PREVIOUS, saturated.
+// One FastTexEnv unit: REPLACE, MODULATE, ADD or INTERPOLATE of TEXTURE / PREVIOUS, saturated.
 HWY_INLINE Color TexEnv(const FastTexEnv::Unit& u, const Texel& t, const Color& prev) {
     const DF df;
     const auto pick = [](bool texture, VF tv, VF pv) { return texture ? tv : pv; };
@@ -276,6 +276,16 @@ HWY_INLINE Color TexEnv(const FastTexEnv::Unit& u, const Texel& t, const Color& 
         c.r = Clamp01(df, hn::Add(r0, pick(u.rgb_src_texture[1], t.r, prev.r)));
         c.g = Clamp01(df, hn::Add(g0, pick(u.rgb_src_texture[1], t.g, prev.g)));
         c.b = Clamp01(df, hn::Add(b0, pick(u.rgb_src_texture[1], t.b, prev.b)));
+    } else if (u.rgb_interpolate) { // a0 a2 + a1 (1 - a2)
+        const bool t1 = u.rgb_src_texture[1], t2 = u.rgb_src_texture[2];
+        const VF one = hn::Set(df, 1.0f);
+        const auto lerp = [&](VF a0, VF a1, VF a2) {
+            return Clamp01(df, hn::Add(hn::Mul(a0, a2), hn::Mul(a1, hn::Sub(one, a2))));
+        };
+        const VF w2a = pick(t2, t.a, prev.a);
+        c.r = lerp(r0, pick(t1, t.r, prev.r), u.rgb_arg2_alpha ? w2a : pick(t2, t.r, prev.r));
+        c.g = lerp(g0, pick(t1, t.g, prev.g), u.rgb_arg2_alpha ? w2a : pick(t2, t.g, prev.g));
+        c.b = lerp(b0, pick(t1, t.b, prev.b), u.rgb_arg2_alpha ? w2a : pick(t2, t.b, prev.b));
     } else {
         c.r = Clamp01(df, r0);
         c.g = Clamp01(df, g0);

@@ -2,7 +2,8 @@
 // The span chain kernel: the general path's common chains in SIMD. It covers every chain of the
 // form (FragmentProgram::span_chain says when)
 //   [early depth] -> flat or smooth shading [+ secondary colour] -> [2D textures on any units,
-//   each through a REPLACE / MODULATE / ADD environment] -> [colour sum] -> [fog] -> [alpha test]
+//   each through a REPLACE / MODULATE / ADD / DECAL environment] -> [colour sum] -> [fog] -> [alpha
+//   test]
 //   -> [stencil test with the depth test, 8-bit stencil, or late depth] -> the RGBA8 store
 //   (replacing or blending in exact 8-bit arithmetic, or none with every colour masked off),
 // each texture one FastSampler prepares (REPEAT on power-of-two levels or CLAMP_TO_EDGE, every

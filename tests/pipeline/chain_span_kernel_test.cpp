@@ -1,6 +1,6 @@
 // The span chain kernel against the quad chain it replaces: random mipmapped textures (power of
 // two to repeat, any size to clamp), every filter pair, LOD bias and clamps, one or two units,
-// every environment mode (the kernel takes REPLACE and MODULATE, the others check the routing),
+// every environment mode (the kernel takes all but BLEND, which checks the routing),
 // random perspective triangles with texture coordinates from tiny to beyond the kernel's 32-bit
 // range (those steps take the reference), colour sum, every fog mode per fragment and per vertex,
 // the alpha test, every blend factor and equation, two-sided stencil with every function and
@@ -280,7 +280,10 @@ TEST(ChainSpanKernel, CoversOnlyTheChainsItImplements) {
     EXPECT_TRUE(covers(blended));
     RenderState decal = state;
     decal.fragment.tex_env[0].mode = TexEnvMode::Decal;
-    EXPECT_FALSE(covers(decal));
+    EXPECT_TRUE(covers(decal));
+    RenderState tex_blend = state; // BLEND reads the environment colour: the quad chain
+    tex_blend.fragment.tex_env[0].mode = TexEnvMode::Blend;
+    EXPECT_FALSE(covers(tex_blend));
     RenderState stencil = state;
     stencil.fragment.stencil.enabled = true;
     FramebufferConfig with_stencil{16, 16, PixelFormat::Rgba8};

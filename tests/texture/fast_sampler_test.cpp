@@ -245,10 +245,11 @@ TEST(FastTexEnv, MatchesApplyTextureEnvOnRandomChains) {
     EXPECT_GT(prepared, 2000);
 }
 
-TEST(FastTexEnv, PreparesTheLegacyReplaceModulateAndAddOnly) {
+TEST(FastTexEnv, PreparesTheLegacyReplaceModulateAddAndDecalOnly) {
     for (BaseFormat f : {BaseFormat::Alpha, BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
                          BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba}) {
-        for (TexEnvMode m : {TexEnvMode::Replace, TexEnvMode::Modulate, TexEnvMode::Add}) {
+        for (TexEnvMode m :
+             {TexEnvMode::Replace, TexEnvMode::Modulate, TexEnvMode::Add, TexEnvMode::Decal}) {
             const ResolvedTexUnit u{true, reduce_legacy(m, f), {}};
             EXPECT_TRUE(FastTexEnv(std::span<const ResolvedTexUnit>(&u, 1)).prepared());
         }

@@ -2,11 +2,13 @@
 // The texture environment chain specialized per draw for the common legacy setups (the fast
 // path of apply_texture_env, bit-identical to it).
 //
-// A unit qualifies when its resolved combiner is REPLACE, MODULATE or ADD for both RGB and alpha,
-// reads only TEXTURE and PREVIOUS with the plain operands (SRC_COLOR / SRC_ALPHA), at scale 1:
-// that is every legacy REPLACE, MODULATE and ADD reduction, for every base format. combine() then
-// computes saturate(1 * a0), saturate(1 * (a0 * a1)) or saturate(1 * (a0 + a1)) per channel,
-// which is what this evaluates (1 * x is x exactly). A chain with any other enabled unit is not
+// A unit qualifies when its resolved combiner is REPLACE, MODULATE or ADD for both RGB and alpha
+// (RGB also INTERPOLATE, with a colour or an alpha as its third argument), reads only TEXTURE and
+// PREVIOUS with the plain operands (SRC_COLOR / SRC_ALPHA), at scale 1: that is every legacy
+// REPLACE, MODULATE, ADD and DECAL reduction, for every base format. combine() then computes
+// saturate(1 * a0), saturate(1 * (a0 * a1)), saturate(1 * (a0 + a1)) or
+// saturate(1 * (a0 * a2 + a1 * (1 - a2))) per channel, which is what this evaluates (1 * x is x
+// exactly). A chain with any other enabled unit is not
 // prepared and the caller runs apply_texture_env.
 
 #include "candela/saturate.hpp"
@@ -39,9 +41,12 @@ class FastTexEnv {
 
     struct Unit {
         int index = 0;                              // the texture unit
-        bool rgb_modulate = false, rgb_add = false; // neither: REPLACE
+        bool rgb_modulate = false, rgb_add = false; // none of the three: REPLACE
+        bool rgb_interpolate = false; // a0 a2 + a1 (1 - a2), a2 a colour or (arg2_alpha) an alpha
+        bool rgb_arg2_alpha = false;
         bool alpha_modulate = false, alpha_add = false;
-        bool rgb_src_texture[2] = {true, true}; // source of argument 0 / 1: TEXTURE, else PREVIOUS
+        // Source of argument 0 / 1 / 2: TEXTURE, else PREVIOUS.
+        bool rgb_src_texture[3] = {true, true, true};
         bool alpha_src_texture[2] = {true, true};
     };
 
