@@ -36,7 +36,8 @@ struct SpanChain {
     bool on = false;
     bool early_depth = false, late_depth = false;
     int units = 0; // texture units sampled (the program's active ones, in order)
-    std::array<FastTexEnv::Unit, kMaxTextureUnits> env{}; // each one's REPLACE / MODULATE / ADD / DECAL
+    std::array<FastTexEnv::Unit, kMaxTextureUnits>
+        env{};              // each one's REPLACE / MODULATE / ADD / DECAL
     bool color_sum = false; // the secondary colour is added after texturing
     Fog fog = Fog::None;
     bool alpha_test = false; // in 8-bit fixed point (alpha_test_fixed)
