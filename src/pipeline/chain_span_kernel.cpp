@@ -68,11 +68,13 @@ HWY_INLINE Texel Fetch(const FastSampler::Level& img, VI i, VI j) {
 }
 
 // coordinate(s) * size (- 0.5 for LINEAR) in double, its floor as integers and, for LINEAR, the
-// fraction float(u - floor(u)) (linear_axis / nearest_axis).
-HWY_INLINE VI AxisFloor(VF coord, int size, bool linear, VF* frac) {
+// fraction float(u - floor(u)) (linear_axis / nearest_axis). Non-finite coordinates are 0; GL_CLAMP
+// clamps to [0, 1] first (exact in float, as in the reference's double).
+HWY_INLINE VI AxisFloor(VF coord, int size, bool linear, bool clamp01, VF* frac) {
     const DD dd;
     const DF df;
-    const VF c = hn::IfThenElseZero(hn::Lt(hn::Abs(coord), hn::Set(df, HUGE_VALF)), coord);
+    VF c = hn::IfThenElseZero(hn::Lt(hn::Abs(coord), hn::Set(df, HUGE_VALF)), coord);
+    if (clamp01) c = hn::Min(hn::Max(c, hn::Zero(df)), hn::Set(df, 1.0f));
     VD lo = hn::Mul(LowerToDouble(c), hn::Set(dd, static_cast<double>(size)));
     VD hi = hn::Mul(UpperToDouble(c), hn::Set(dd, static_cast<double>(size)));
     if (linear) {
@@ -84,34 +86,63 @@ HWY_INLINE VI AxisFloor(VF coord, int size, bool linear, VF* frac) {
     return ToInt(flo, fhi);
 }
 
-HWY_INLINE VI Wrap(VI k, int size, int mask, bool repeat) {
+HWY_INLINE VI Clamp(VI k, int lo, int hi) {
     const DI di;
-    if (repeat) return hn::And(k, hn::Set(di, mask));
-    return hn::Min(hn::Max(k, hn::Zero(di)), hn::Set(di, size - 1));
+    return hn::Min(hn::Max(k, hn::Set(di, lo)), hn::Set(di, hi));
 }
 
-// One level, one filter (level_lanes).
-HWY_INLINE Texel SampleLevel(const FastSampler::Level& img, bool linear, bool repeat_s,
-                             bool repeat_t, VF s, VF t) {
+// One axis's wrap of floor index k (wrap_texel_index): REPEAT by the power-of-two mask,
+// CLAMP_TO_EDGE to the edge texels; GL_CLAMP to the edge for NEAREST, to the border (-1, size)
+// for LINEAR.
+HWY_INLINE VI Wrap(VI k, int size, int mask, bool repeat, bool clamp, bool linear) {
+    const DI di;
+    if (repeat) return hn::And(k, hn::Set(di, mask));
+    if (clamp && linear) return Clamp(k, -1, size);
+    return Clamp(k, 0, size - 1);
+}
+
+// fetch(): texels of the image, the border texel at indices outside it (GL_CLAMP's LINEAR).
+HWY_INLINE Texel FetchOrBorder(const FastSampler::Level& img, VI i, VI j, bool border,
+                               const Rgba& b) {
+    if (!border) return Fetch(img, i, j);
+    const DF df;
+    const DI di;
+    const MI inside =
+        hn::And(hn::And(hn::Gt(i, hn::Set(di, -1)), hn::Lt(i, hn::Set(di, img.width))),
+                hn::And(hn::Gt(j, hn::Set(di, -1)), hn::Lt(j, hn::Set(di, img.height))));
+    const Texel t = Fetch(img, Clamp(i, 0, img.width - 1), Clamp(j, 0, img.height - 1));
+    const Texel out{hn::Set(df, b.r), hn::Set(df, b.g), hn::Set(df, b.b), hn::Set(df, b.a)};
+    return Select(hn::RebindMask(df, inside), t, out);
+}
+
+// One level, one filter (level_lanes; sample_nearest / sample_linear for GL_CLAMP).
+HWY_INLINE Texel SampleLevel(const FastSampler::Level& img, bool linear,
+                             const FastSampler::Prepared& sp, VF s, VF t) {
     const DI di;
     if (!linear) {
-        const VI i = Wrap(AxisFloor(s, img.width, false, nullptr), img.width, img.mask_w, repeat_s);
-        const VI j =
-            Wrap(AxisFloor(t, img.height, false, nullptr), img.height, img.mask_h, repeat_t);
+        const VI i = Wrap(AxisFloor(s, img.width, false, sp.clamp_s, nullptr), img.width,
+                          img.mask_w, sp.repeat_s, sp.clamp_s, false);
+        const VI j = Wrap(AxisFloor(t, img.height, false, sp.clamp_t, nullptr), img.height,
+                          img.mask_h, sp.repeat_t, sp.clamp_t, false);
         return Fetch(img, i, j);
     }
     VF alpha, beta;
-    const VI ks = AxisFloor(s, img.width, true, &alpha);
-    const VI kt = AxisFloor(t, img.height, true, &beta);
+    const VI ks = AxisFloor(s, img.width, true, sp.clamp_s, &alpha);
+    const VI kt = AxisFloor(t, img.height, true, sp.clamp_t, &beta);
     const VI one = hn::Set(di, 1);
-    const VI i0 = Wrap(ks, img.width, img.mask_w, repeat_s);
-    const VI i1 = repeat_s ? hn::And(hn::Add(i0, one), hn::Set(di, img.mask_w))
-                           : Wrap(hn::Add(ks, one), img.width, img.mask_w, false);
-    const VI j0 = Wrap(kt, img.height, img.mask_h, repeat_t);
-    const VI j1 = repeat_t ? hn::And(hn::Add(j0, one), hn::Set(di, img.mask_h))
-                           : Wrap(hn::Add(kt, one), img.height, img.mask_h, false);
-    const Texel bottom = Lerp(Fetch(img, i0, j0), Fetch(img, i1, j0), alpha);
-    const Texel top = Lerp(Fetch(img, i0, j1), Fetch(img, i1, j1), alpha);
+    const VI i0 = Wrap(ks, img.width, img.mask_w, sp.repeat_s, sp.clamp_s, true);
+    const VI i1 = sp.repeat_s
+                      ? hn::And(hn::Add(i0, one), hn::Set(di, img.mask_w))
+                      : Wrap(hn::Add(ks, one), img.width, img.mask_w, false, sp.clamp_s, true);
+    const VI j0 = Wrap(kt, img.height, img.mask_h, sp.repeat_t, sp.clamp_t, true);
+    const VI j1 = sp.repeat_t
+                      ? hn::And(hn::Add(j0, one), hn::Set(di, img.mask_h))
+                      : Wrap(hn::Add(kt, one), img.height, img.mask_h, false, sp.clamp_t, true);
+    const bool border = sp.clamp_s || sp.clamp_t;
+    const Texel bottom = Lerp(FetchOrBorder(img, i0, j0, border, sp.border),
+                              FetchOrBorder(img, i1, j0, border, sp.border), alpha);
+    const Texel top = Lerp(FetchOrBorder(img, i0, j1, border, sp.border),
+                           FetchOrBorder(img, i1, j1, border, sp.border), alpha);
     return Lerp(bottom, top, beta);
 }
 
@@ -128,11 +159,9 @@ HWY_INLINE Texel SampleLevels(const FastSampler::Prepared& sp, MI want, VI level
         const FastSampler::Level& img = (*sp.levels)[static_cast<std::size_t>(l)];
         const MI lin = hn::And(at, linear), near = hn::AndNot(linear, at);
         if (!hn::AllFalse(di, lin))
-            out = Select(hn::RebindMask(df, lin),
-                         SampleLevel(img, true, sp.repeat_s, sp.repeat_t, s, t), out);
+            out = Select(hn::RebindMask(df, lin), SampleLevel(img, true, sp, s, t), out);
         if (!hn::AllFalse(di, near))
-            out = Select(hn::RebindMask(df, near),
-                         SampleLevel(img, false, sp.repeat_s, sp.repeat_t, s, t), out);
+            out = Select(hn::RebindMask(df, near), SampleLevel(img, false, sp, s, t), out);
         want = hn::AndNot(at, want);
     }
     return out;

@@ -315,7 +315,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
         return c;
     for (int u = 0; u < p.active_count; ++u) {
         const ActiveTexture& at = p.active[static_cast<std::size_t>(u)];
-        if (!at.sampler.prepared() || p.fast_env.unit(u).index != at.unit) return c;
+        if (!at.sampler.state_ready() || p.fast_env.unit(u).index != at.unit) return c;
         c.env[static_cast<std::size_t>(u)] = p.fast_env.unit(u);
         const FastSampler::Prepared sp = at.sampler.prepared_state();
         const int last = uses_mipmaps(sp.min_filter) ? sp.q : sp.base;

@@ -1,12 +1,12 @@
 // The span chain kernel against the quad chain it replaces: random mipmapped textures (power of
-// two to repeat, any size to clamp), every filter pair, LOD bias and clamps, one or two units,
-// every environment mode (the kernel takes all but BLEND, which checks the routing),
-// random perspective triangles with texture coordinates from tiny to beyond the kernel's 32-bit
-// range (those steps take the reference), colour sum, every fog mode per fragment and per vertex,
-// the alpha test, every blend factor and equation, two-sided stencil with every function and
-// operation and masks (with colour writes off too), depth tests early and late on 16- and 24-bit
-// buffers of random contents, flat and smooth colours, untextured draws. Colour, depth and stencil
-// planes must be identical, on every compiled Highway target.
+// two to repeat, any size to clamp, GL_CLAMP's border colour), every filter pair, LOD bias and
+// clamps, one or two units, every environment mode (the kernel takes all but BLEND, which checks
+// the routing), random perspective triangles with texture coordinates from tiny to beyond the
+// kernel's 32-bit range (those steps take the reference), colour sum, every fog mode per fragment
+// and per vertex, the alpha test, every blend factor and equation, two-sided stencil with every
+// function and operation and masks (with colour writes off too), depth tests early and late on 16-
+// and 24-bit buffers of random contents, flat and smooth colours, untextured draws. Colour, depth
+// and stencil planes must be identical, on every compiled Highway target.
 #include "every_simd_target.hpp"
 #include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
@@ -49,9 +49,14 @@ std::shared_ptr<Texture> random_texture(Random& r, bool pot) {
     SamplerParams p;
     p.min_filter = static_cast<MinFilter>(r.pick(6));
     p.mag_filter = r.pick(2) ? MagFilter::Linear : MagFilter::Nearest;
-    const WrapMode wraps[2] = {WrapMode::Repeat, WrapMode::ClampToEdge};
-    p.wrap_s = pot ? wraps[r.pick(2)] : WrapMode::ClampToEdge;
-    p.wrap_t = pot ? wraps[r.pick(2)] : WrapMode::ClampToEdge;
+    // REPEAT (power-of-two sizes), CLAMP_TO_EDGE, GL_CLAMP; MIRRORED_REPEAT and CLAMP_TO_BORDER
+    // now and then (the quad chain's: they check the routing).
+    const WrapMode wraps[5] = {WrapMode::Repeat, WrapMode::ClampToEdge, WrapMode::Clamp,
+                               WrapMode::MirroredRepeat, WrapMode::ClampToBorder};
+    const auto wrap = [&] { return wraps[pot ? r.pick(r.pick(6) == 0 ? 5 : 3) : 1 + r.pick(2)]; };
+    p.wrap_s = wrap();
+    p.wrap_t = wrap();
+    if (r.pick(2) == 0) p.border_color = {r.uniform(0, 1), r.uniform(0, 1), r.uniform(0, 1), 1};
     if (r.pick(3) == 0) p.lod_bias = r.uniform(-2, 2);
     if (r.pick(4) == 0) {
         p.min_lod = r.uniform(-1, 2);

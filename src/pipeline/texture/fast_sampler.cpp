@@ -121,6 +121,9 @@ template <bool Repeat>
 bool fast_wrap(WrapMode m) {
     return m == WrapMode::Repeat || m == WrapMode::ClampToEdge;
 }
+bool kernel_wrap(WrapMode m) { // the span chain kernel's: also GL_CLAMP
+    return fast_wrap(m) || m == WrapMode::Clamp;
+}
 
 // One level, one filter (the reference's sample_nearest / sample_linear for dims 2).
 template <bool RepeatS, bool RepeatT>
@@ -153,7 +156,8 @@ FastSampler::FastSampler(const Texture& texture, float unit_bias)
     const SamplerParams& p = texture.params();
     // Bordered images (border 1) go to the reference: it reads their border texels.
     if (!texture.complete() || texture.target() != TextureTarget::Texture2D ||
-        !fast_wrap(p.wrap_s) || !fast_wrap(p.wrap_t) || texture.image(p.base_level).border() != 0)
+        !kernel_wrap(p.wrap_s) || !kernel_wrap(p.wrap_t) ||
+        texture.image(p.base_level).border() != 0)
         return;
     if (is_depth_texture(texture)) return; // ARB_shadow: depth textures take the reference
 
@@ -187,6 +191,11 @@ FastSampler::FastSampler(const Texture& texture, float unit_bias)
     const bool rs = p.wrap_s == WrapMode::Repeat, rt = p.wrap_t == WrapMode::Repeat;
     repeat_s_ = rs;
     repeat_t_ = rt;
+    clamp_s_ = p.wrap_s == WrapMode::Clamp;
+    clamp_t_ = p.wrap_t == WrapMode::Clamp;
+    border_ = texture.border_texel();
+    state_ready_ = true;
+    if (!fast_wrap(p.wrap_s) || !fast_wrap(p.wrap_t)) return; // GL_CLAMP: the kernel's only
     fn_ = rs ? (rt ? &prepared_quad<true, true> : &prepared_quad<true, false>)
              : (rt ? &prepared_quad<false, true> : &prepared_quad<false, false>);
 }

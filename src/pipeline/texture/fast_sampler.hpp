@@ -34,6 +34,9 @@ class FastSampler {
 
     /// Whether the prepared path is used (false: every lane goes through the reference).
     bool prepared() const { return fn_ != &reference_quad; }
+    /// Whether prepared_state() is valid: the prepared cases and GL_CLAMP, which only the span
+    /// chain kernel implements (its LINEAR filter reads the border colour).
+    bool state_ready() const { return state_ready_; }
 
     using Lanes = float __attribute__((vector_size(16))); // an Rgba in one vector (GCC, Clang)
 
@@ -44,7 +47,7 @@ class FastSampler {
     };
 
     /// What the prepared path decided for the draw, for samplers that repeat its arithmetic
-    /// lane by lane (textured_span_kernel.cpp). Valid when prepared().
+    /// lane by lane (chain_span_kernel.cpp). Valid when state_ready().
     struct Prepared {
         const std::array<Level, Texture::kMaxLevels>* levels = nullptr;
         double base_w = 0, base_h = 0;
@@ -52,11 +55,30 @@ class FastSampler {
         int base = 0, q = 0;
         MinFilter min_filter = MinFilter::Nearest;
         bool mag_linear = false, mag_is_min = false;
-        bool repeat_s = false, repeat_t = false; // else CLAMP_TO_EDGE
+        bool repeat_s = false, repeat_t = false; // else CLAMP_TO_EDGE or CLAMP
+        bool clamp_s = false, clamp_t = false;   // GL_CLAMP: s in [0, 1], LINEAR reaches the border
+        Rgba border{};                           // the texture's border texel
     };
     Prepared prepared_state() const {
-        return {&levels_, base_w_, base_h_,     bias_,       min_lod_,    max_lod_,  switch_over_,
-                base_,    q_,      min_filter_, mag_linear_, mag_is_min_, repeat_s_, repeat_t_};
+        Prepared p;
+        p.levels = &levels_;
+        p.base_w = base_w_;
+        p.base_h = base_h_;
+        p.bias = bias_;
+        p.min_lod = min_lod_;
+        p.max_lod = max_lod_;
+        p.switch_over = switch_over_;
+        p.base = base_;
+        p.q = q_;
+        p.min_filter = min_filter_;
+        p.mag_linear = mag_linear_;
+        p.mag_is_min = mag_is_min_;
+        p.repeat_s = repeat_s_;
+        p.repeat_t = repeat_t_;
+        p.clamp_s = clamp_s_;
+        p.clamp_t = clamp_t_;
+        p.border = border_;
+        return p;
     }
 
   private:
@@ -83,6 +105,9 @@ class FastSampler {
     bool mag_linear_ = false;
     bool mag_is_min_ = false; // no mipmaps and one filter for both: lambda chooses nothing
     bool repeat_s_ = false, repeat_t_ = false;
+    bool clamp_s_ = false, clamp_t_ = false;
+    Rgba border_{};
+    bool state_ready_ = false;
 };
 
 } // namespace candela
