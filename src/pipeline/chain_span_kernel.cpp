@@ -57,14 +57,25 @@ HWY_INLINE Texel Select(MF m, const Texel& yes, const Texel& no) {
             hn::IfThenElse(m, yes.b, no.b), hn::IfThenElse(m, yes.a, no.a)};
 }
 
+// Texels (i, j) of a level: each 16-byte texel as two 64-bit gathers, (r, g) and (b, a), half
+// the elements of four float gathers; even and odd floats then part the channels.
 HWY_INLINE Texel Fetch(const FastSampler::Level& img, VI i, VI j) {
     const DF df;
     const DI di;
-    const auto* base = reinterpret_cast<const float*>(img.texels);
-    const VI at = hn::ShiftLeft<2>(hn::Add(hn::Mul(j, hn::Set(di, img.width)), i));
-    return {hn::GatherIndex(df, base, at), hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 1))),
-            hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 2))),
-            hn::GatherIndex(df, base, hn::Add(at, hn::Set(di, 3)))};
+    const hn::Repartition<std::uint64_t, DF> d64;
+    const hn::Repartition<std::int64_t, DF> di64;
+    const hn::Half<DI> dih;
+    const auto* base = reinterpret_cast<const std::uint64_t*>(img.texels);
+    const VI at = hn::ShiftLeft<1>(hn::Add(hn::Mul(j, hn::Set(di, img.width)), i)); // in u64
+    const auto lo = hn::PromoteTo(di64, hn::LowerHalf(dih, at));
+    const auto hi = hn::PromoteTo(di64, hn::UpperHalf(dih, at));
+    const auto one = hn::Set(di64, 1);
+    const VF rg_lo = hn::BitCast(df, hn::GatherIndex(d64, base, lo));
+    const VF rg_hi = hn::BitCast(df, hn::GatherIndex(d64, base, hi));
+    const VF ba_lo = hn::BitCast(df, hn::GatherIndex(d64, base, hn::Add(lo, one)));
+    const VF ba_hi = hn::BitCast(df, hn::GatherIndex(d64, base, hn::Add(hi, one)));
+    return {hn::ConcatEven(df, rg_hi, rg_lo), hn::ConcatOdd(df, rg_hi, rg_lo),
+            hn::ConcatEven(df, ba_hi, ba_lo), hn::ConcatOdd(df, ba_hi, ba_lo)};
 }
 
 // coordinate(s) * size (- 0.5 for LINEAR) in double, its floor as integers and, for LINEAR, the
