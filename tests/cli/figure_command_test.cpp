@@ -8,12 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h> // getpid: a folder per test process (ctest -j runs them at once)
 
 namespace candela::test {
 namespace {
 
 std::filesystem::path out_dir() {
-    auto d = std::filesystem::temp_directory_path() / "candela-cli-figure-test";
+    auto d = std::filesystem::temp_directory_path() /
+             ("candela-cli-figure-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
 }

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <set>
+#include <unistd.h> // getpid: a folder per test process (ctest -j runs them at once)
 
 namespace candela::test {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-    const auto d = fs::temp_directory_path() / name;
+    const auto d = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
     fs::remove_all(d);
     return d;
 }

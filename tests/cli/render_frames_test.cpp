@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h> // getpid: a folder per test process (ctest -j runs them at once)
 
 namespace candela::test {
 namespace {
@@ -21,7 +22,8 @@ namespace fs = std::filesystem;
 
 /// An empty folder of its own for each test.
 fs::path fresh_dir(const std::string& name) {
-    const auto d = fs::temp_directory_path() / "candela-cli-frames-test" / name;
+    const auto d = fs::temp_directory_path() /
+                   ("candela-cli-frames-test-" + std::to_string(::getpid())) / name;
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
