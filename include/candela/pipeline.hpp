@@ -63,9 +63,6 @@ class Renderer {
     /// Runs the rectangle's fragments through the fragment pipeline of `state`. Throws
     /// DrawError (and draws nothing) on invalid input.
     void draw_pixels(const RenderState& state, const PixelRectangle& rect, Framebuffer& target);
-    /// Framebuffer::clear on the workers: each clears the columns of the tiles it draws (the
-    /// pixels are then in the caches of the core that draws over them next).
-    void clear(const ClearRequest& request, Framebuffer& target);
     /// Writes stencil indices (scissor and the front stencil write mask only).
     void draw_stencil_pixels(const RenderState& state, const StencilRectangle& rect,
                              Framebuffer& target);

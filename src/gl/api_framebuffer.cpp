@@ -67,7 +67,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     r.index_value = ctx->clear_values.index; // colour-index mode
     r.index_mask = ctx->state.fragment.index.write_mask;
     try {
-        ctx->renderer().clear(r, *fb);
+        fb->clear(r);
     } catch (const std::exception&) {
         ctx->record_error(GL_INVALID_OPERATION);
     }

@@ -235,9 +235,15 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             parts.assign(static_cast<std::size_t>(workers) + 1, 0);
             const int tiles_x = bins.tiles_x();
             for (int w = 0; w < workers; ++w) {
+                const std::size_t first_owned = owned.size();
                 for (const std::size_t t : busy)
                     if (tile_owner(static_cast<int>(t) % tiles_x, tiles_x, workers) == w)
                         owned.push_back(t);
+                // Odd workers go bottom to top: two neighbouring strips meet at their common
+                // border once, not row after row (the border's cache lines would bounce).
+                if (w % 2 == 1)
+                    std::reverse(owned.begin() + static_cast<std::ptrdiff_t>(first_owned),
+                                 owned.end());
                 parts[static_cast<std::size_t>(w) + 1] = owned.size();
             }
             busy.swap(owned);
@@ -292,36 +298,6 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb, layouts.vertex);
     assemble(ain, stage);
     flush();
-}
-
-void Renderer::clear(const ClearRequest& request, Framebuffer& target) {
-    const int workers = impl_->pool.size();
-    const int tiles_x = (target.width() + kTileSize - 1) / kTileSize;
-    const ViewportRect box =
-        request.scissor.value_or(ViewportRect{0, 0, target.width(), target.height()});
-    const long long area = static_cast<long long>(std::clamp(box.width, 0, target.width())) *
-                           std::clamp(box.height, 0, target.height());
-    constexpr long long kMinSharedArea = 64 * 1024; // smaller clears are quicker than a wake-up
-    if (workers == 1 || tiles_x < workers || area < kMinSharedArea) return target.clear(request);
-    // Each worker clears the columns of the tiles it draws, so the cleared pixels wait in the
-    // caches of the core that draws over them next. Pixels are independent (a dithered clear
-    // depends on the pixel's own position), so the strips together are the whole clear.
-    std::vector<std::size_t>& parts = impl_->tile_parts; // strip w is worker w's one item
-    parts.resize(static_cast<std::size_t>(workers) + 1);
-    for (std::size_t w = 0; w < parts.size(); ++w) parts[w] = w;
-    impl_->pool.run_owned(parts, [&](std::size_t strip, int) {
-        const auto w = static_cast<int>(strip);
-        const long long x0 =
-            std::max<long long>(box.x, strip_begin(w, tiles_x, workers) * kTileSize);
-        const long long x1 = std::min(
-            {static_cast<long long>(box.x) + box.width, static_cast<long long>(target.width()),
-             static_cast<long long>(strip_begin(w + 1, tiles_x, workers)) * kTileSize});
-        if (x1 <= x0) return;
-        ClearRequest part = request;
-        part.scissor =
-            ViewportRect{static_cast<int>(x0), box.y, static_cast<int>(x1 - x0), box.height};
-        target.clear(part);
-    });
 }
 
 // Pixel rectangles (pixel_rect.cpp) on this renderer's workers.

@@ -14,13 +14,10 @@ namespace candela::pipeline {
 
 inline constexpr int kTileSize = 64;
 
-/// Tiles keep their worker from draw to draw: vertical strips of whole tile columns, worker w
-/// owning columns [strip_begin(w), strip_begin(w + 1)) (renderer.cpp: draws and clears).
+/// Tiles keep their worker from draw to draw: vertical strips of whole tile columns
+/// (renderer.cpp), so a tile's pixels stay in one core's caches.
 inline int tile_owner(int tile_x, int tiles_x, int workers) {
     return static_cast<int>(static_cast<long long>(tile_x) * workers / tiles_x);
-}
-inline int strip_begin(int worker, int tiles_x, int workers) { // ceil(worker * tiles_x / workers)
-    return static_cast<int>((static_cast<long long>(worker) * tiles_x + workers - 1) / workers);
 }
 
 enum class PrimitiveKind : std::uint32_t { Triangle = 0, Line = 1, Point = 2 };

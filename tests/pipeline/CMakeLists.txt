@@ -25,6 +25,5 @@ set(pipeline_tests
   line_quad_test.cpp
   unorm8_round_test.cpp
   span_kernel_test.cpp
-  clear_strips_test.cpp
   chain_span_kernel_test.cpp)
 candela_add_test(test_pipeline LABEL pipeline SOURCES ${pipeline_tests})
