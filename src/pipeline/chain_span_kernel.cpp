@@ -544,6 +544,8 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
     const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
     const auto depth_max = static_cast<double>(p.depth_max);
     // alpha_test_fixed's reference code (the fragment's is its unorm8 code).
+    // Without a colour store or an alpha test the colour has no effect: a stencil or depth pass.
+    const bool needs_color = chain.store || chain.alpha_test;
     const auto alpha_ref = static_cast<std::int32_t>(
         std::floor(static_cast<double>(saturate(p.alpha.ref)) * 255.0 + 0.5));
 
@@ -627,7 +629,7 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
             // Lane differences: a quad's row difference is odd lane - even lane, its column
             // difference is the upper row - the lower one.
             VF lambda[2][kMaxTextureUnits];
-            for (int u = 0; u < units; ++u) {
+            for (int u = 0; u < (needs_color ? units : 0); ++u) {
                 const FastSampler::Prepared& sp = prepared[static_cast<std::size_t>(u)];
                 lambda[0][u] = lambda[1][u] = hn::Zero(df);
                 if (sp.mag_is_min) continue;
@@ -646,30 +648,34 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                     const VF v = Attribute(tri, interp, k, gx, row.gy, row.rw);
                     return clamp_colors ? Clamp01(df, v) : v;
                 };
-                Color c{attribute(lay.primary), attribute(lay.primary + 1),
-                        attribute(lay.primary + 2), attribute(lay.primary + 3)};
-                for (int u = 0; u < units; ++u) // the environment chain, unit by unit
-                    c = TexEnv(chain.env[static_cast<std::size_t>(u)],
-                               AtLambda(prepared[static_cast<std::size_t>(u)], row.live,
-                                        lambda[j][u], row.s[u], row.t[u]),
-                               c);
-                if (chain.color_sum) { // color_sum: RGB plus the secondary colour
-                    const auto sum = [&](VF v, int k) {
-                        const VF t = hn::Add(v, attribute(lay.secondary + k));
-                        return ctx.clamp_fragment_color ? Clamp01(df, t) : t;
-                    };
-                    c.r = sum(c.r, 0);
-                    c.g = sum(c.g, 1);
-                    c.b = sum(c.b, 2);
+                Color c{hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+                VI alpha = hn::Zero(di);
+                if (needs_color) {
+                    c = {attribute(lay.primary), attribute(lay.primary + 1),
+                         attribute(lay.primary + 2), attribute(lay.primary + 3)};
+                    for (int u = 0; u < units; ++u) // the environment chain, unit by unit
+                        c = TexEnv(chain.env[static_cast<std::size_t>(u)],
+                                   AtLambda(prepared[static_cast<std::size_t>(u)], row.live,
+                                            lambda[j][u], row.s[u], row.t[u]),
+                                   c);
+                    if (chain.color_sum) { // color_sum: RGB plus the secondary colour
+                        const auto sum = [&](VF v, int k) {
+                            const VF t = hn::Add(v, attribute(lay.secondary + k));
+                            return ctx.clamp_fragment_color ? Clamp01(df, t) : t;
+                        };
+                        c.r = sum(c.r, 0);
+                        c.g = sum(c.g, 1);
+                        c.b = sum(c.b, 2);
+                    }
+                    if (chain.fog != SpanChain::Fog::None) {
+                        const VF coord = Attribute(tri, interp, lay.fog, gx, row.gy, row.rw);
+                        const VF f = chain.fog == SpanChain::Fog::PerVertex
+                                         ? Clamp01(df, coord)
+                                         : FogFactor(chain.fog, p.fog, coord);
+                        c = ApplyFog(p.fog.color, f, c);
+                    }
+                    alpha = Unorm8(c.a);
                 }
-                if (chain.fog != SpanChain::Fog::None) {
-                    const VF coord = Attribute(tri, interp, lay.fog, gx, row.gy, row.rw);
-                    const VF f = chain.fog == SpanChain::Fog::PerVertex
-                                     ? Clamp01(df, coord)
-                                     : FogFactor(chain.fog, p.fog, coord);
-                    c = ApplyFog(p.fog.color, f, c);
-                }
-                const VI alpha = Unorm8(c.a);
                 if (chain.alpha_test) {
                     row.live =
                         hn::And(row.live, DepthPasses(p.alpha.func, alpha, hn::Set(di, alpha_ref)));
