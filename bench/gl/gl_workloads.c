@@ -682,6 +682,14 @@ static void stencil_pass_frame(int size) {
     }
 }
 
+/* fill into an RGB565 buffer with GL_DITHER (on by default), and into an RGBA float buffer. */
+static void fill_rgb565_dither_frame(int size) {
+    fill_frame(size);
+}
+static void fill_rgba_float_frame(int size) {
+    fill_frame(size);
+}
+
 static const Workload workloads[] = {
     {"lit_spheres", "36 spheres x 1536 triangles, 2 lights, colour material, display list",
      lit_spheres_setup, lit_spheres_frame, 0},
@@ -706,6 +714,9 @@ static const Workload workloads[] = {
      two_units_frame, 0},
     {"stencil_pass", "8 full-screen quads, colour off, stencil INCR / DECR", stencil_pass_setup,
      stencil_pass_frame, 0},
+    {"fill_rgb565_dither", "fill into an RGB565 buffer, GL_DITHER on", fill_setup,
+     fill_rgb565_dither_frame, 0},
+    {"fill_rgba_float", "fill into an RGBA GL_FLOAT buffer", fill_setup, fill_rgba_float_frame, 0},
     /* Fixed costs and data paths (docs/performance.md's second table). */
     {"clear", "glClear(COLOR+DEPTH) of a 1024^2 RGBA8 + depth buffer", clear_setup, clear_frame,
      1024},
@@ -739,12 +750,17 @@ static unsigned long checksum(const unsigned char* buffer, int size) {
 
 static int run(const Workload* w, int size, double seconds) {
     if (w->fixed_size) size = w->fixed_size;
-    OSMesaContext ctx =
-        OSMesaCreateContextExt(OSMESA_RGBA, 24, w->frame == stencil_pass_frame ? 8 : 0,
-                               w->frame == accum_frame ? 16 : 0, NULL);
-    unsigned char* buffer = malloc((size_t)size * (size_t)size * 4);
-    if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, size, size)) {
-        fprintf(stderr, "gl_workloads: could not create a %dx%d RGBA OSMesa context\n", size, size);
+    /* The buffer: RGBA8 unless the workload asks for RGB565 or RGBA float. */
+    const int rgb565 = w->frame == fill_rgb565_dither_frame;
+    const int rgba_float = w->frame == fill_rgba_float_frame;
+    OSMesaContext ctx = OSMesaCreateContextExt(rgb565 ? OSMESA_RGB_565 : OSMESA_RGBA, 24,
+                                               w->frame == stencil_pass_frame ? 8 : 0,
+                                               w->frame == accum_frame ? 16 : 0, NULL);
+    unsigned char* buffer = calloc((size_t)size * (size_t)size, rgba_float ? 16 : 4);
+    const GLenum type = rgb565 ? GL_UNSIGNED_SHORT_5_6_5 : rgba_float ? GL_FLOAT : GL_UNSIGNED_BYTE;
+    if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, type, size, size)) {
+        fprintf(stderr, "gl_workloads: could not create a %dx%d OSMesa context for %s\n", size,
+                size, w->name);
         return 1;
     }
     w->setup(size);

@@ -513,6 +513,31 @@ HWY_INLINE MI StencilDepthStep(const StencilFace& f, const TriangleSetup& tri, d
     return dpass;
 }
 
+// quantize_unorm(v, bits, threshold) of every lane: floor(clamp(v) * (2^bits - 1) + threshold)
+// in double, at most 2^bits - 1 (with the dither's threshold, or 1/2: unorm_from_float).
+HWY_INLINE VI Quantize(VF v, int max, VF threshold) {
+    const DD dd;
+    const DI di;
+    const VF c = Clamp01(DF(), v);
+    const VD m = hn::Set(dd, static_cast<double>(max));
+    const VD lo = hn::Add(hn::Mul(LowerToDouble(c), m), LowerToDouble(threshold));
+    const VD hi = hn::Add(hn::Mul(UpperToDouble(c), m), UpperToDouble(threshold));
+    return hn::Min(ToInt(lo, hi), hn::Set(di, max));
+}
+
+// store_generic's RGB565 replace: each channel quantized (dithered by the lane's threshold) and
+// packed r << 11 | g << 5 | b; the row's other pixels are written back as they were.
+HWY_INLINE void StoreRgb565(const Color& c, VF threshold, MI live, std::byte* row) {
+    const DI di;
+    const hn::Rebind<std::uint16_t, DI> d16;
+    auto* at = reinterpret_cast<std::uint16_t*>(row);
+    const VI packed = hn::Or(hn::Or(hn::ShiftLeft<11>(Quantize(c.r, 31, threshold)),
+                                    hn::ShiftLeft<5>(Quantize(c.g, 63, threshold))),
+                             Quantize(c.b, 31, threshold));
+    const VI old = hn::PromoteTo(di, hn::LoadU(d16, at));
+    hn::StoreU(hn::DemoteTo(d16, hn::IfThenElse(live, packed, old)), d16, at);
+}
+
 // One pixel row of a step: where it is, what it covers, its texture coordinates.
 struct Row {
     bool active = false; // inside the triangle's rectangle (its memory may be touched)
@@ -695,6 +720,16 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                     if (hn::AllFalse(di, row.live)) continue;
                 }
                 if (!chain.store) continue;
+                if (chain.rgb565) {
+                    // dither_threshold(dither, x, y) of each lane: the row's 4-periodic pattern,
+                    // from the step's start (even: phase 0 or 2).
+                    alignas(64) float thresholds[64];
+                    for (int l = 0; l < lanes; ++l)
+                        thresholds[l] = dither_threshold(chain.dither, start + l, row.y);
+                    StoreRgb565(c, hn::Load(df, thresholds), row.live,
+                                ctx.target->color_row_bytes(row.y) + 2 * start);
+                    continue;
+                }
                 Rgba8* pixels_at = ctx.target->color_row(row.y) + start;
                 Codes src{{Unorm8(c.r), Unorm8(c.g), Unorm8(c.b), alpha}};
                 if (chain.blend) {

@@ -306,9 +306,12 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     const FragmentState& f = state.fragment;
     const auto shade = static_cast<ShadeModel>(key.shade);
     if (shade == ShadeModel::Phong || p.format == nullptr ||
-        p.format->format != PixelFormat::Rgba8 || !(p.mask.all() || p.mask.none()) || p.dither ||
-        (p.depth_on && p.depth_max == kDepth32FMax))
+        (p.format->format != PixelFormat::Rgba8 && p.format->format != PixelFormat::Rgb565) ||
+        !(p.mask.all() || p.mask.none()) || (p.depth_on && p.depth_max == kDepth32FMax))
         return c;
+    c.rgb565 = p.format->format == PixelFormat::Rgb565;
+    c.dither = p.dither;
+    if (p.dither && !c.rgb565) return c; // (RGBA8 is never dithered: dither.hpp)
     // Textures: every sampling unit prepared, and the environment chain FastTexEnv's, unit for
     // unit.
     if (p.active_count > 0 && (!p.fast_env.prepared() || p.fast_env.count() != p.active_count))
@@ -348,8 +351,12 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     c.late_depth = !c.stencil && p.depth_on && !c.early_depth && next(depth);
     if (p.depth_on && !c.early_depth && !c.late_depth && !c.stencil) return c;
     c.store = !p.mask.none();
-    c.blend = c.store && next(&store_rgba8<StoreMode::BlendFixed>);
-    if (c.store && !c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
+    if (c.rgb565) { // RGB565: the replacing store (blending there is in float: the quad chain)
+        if (c.store && !next(&store_generic<StoreMode::Replace>)) return c;
+    } else {
+        c.blend = c.store && next(&store_rgba8<StoreMode::BlendFixed>);
+        if (c.store && !c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
+    }
     c.on = i == p.stage_count;
     return c;
 }

@@ -44,6 +44,8 @@ struct SpanChain {
     bool stencil = false;    // the stencil test with the depth test (when on), 8-bit buffer
     bool store = true;       // false: colour writes are masked off entirely
     bool blend = false;      // blend_fixed<8>, else the colour replaces the pixel
+    bool rgb565 = false;     // the target is RGB565 (replace only), dithered when `dither`
+    bool dither = false;
 };
 
 inline constexpr int kMaxFragmentStages = 11; // 9 at most with the occlusion count; spare

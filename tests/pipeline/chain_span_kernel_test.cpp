@@ -5,8 +5,9 @@
 // kernel's 32-bit range (those steps take the reference), colour sum, every fog mode per fragment
 // and per vertex, the alpha test, every blend factor and equation, two-sided stencil with every
 // function and operation and masks (with colour writes off too), depth tests early and late on 16-
-// and 24-bit buffers of random contents, flat and smooth colours, untextured draws. Colour, depth
-// and stencil planes must be identical, on every compiled Highway target.
+// and 24-bit buffers of random contents, flat and smooth colours, untextured draws, RGBA8 and
+// RGB565 (dithered or not) targets. Colour, depth and stencil planes must be identical, on every
+// compiled Highway target.
 #include "every_simd_target.hpp"
 #include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
@@ -20,6 +21,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -76,8 +78,9 @@ float coordinate(Random& r, float range) {
 void fill_random(Framebuffer& fb, std::mt19937& rng) {
     const std::uint32_t max = fb.depth_max();
     for (int y = 0; y < fb.height(); ++y) {
-        auto* c = reinterpret_cast<std::uint8_t*>(fb.color_row(y));
-        for (int i = 0; i < fb.width() * 4; ++i) c[i] = static_cast<std::uint8_t>(rng());
+        auto* c = reinterpret_cast<std::uint8_t*>(fb.color_row_bytes(y));
+        for (int i = 0; i < fb.width() * fb.format_info().bytes_per_pixel; ++i)
+            c[i] = static_cast<std::uint8_t>(rng());
         std::uint32_t* d = fb.depth_row(y);
         for (int x = 0; x < fb.width(); ++x) d[x] = static_cast<std::uint32_t>(rng() % (max + 1));
         std::uint8_t* st = fb.stencil_row(y);
@@ -87,14 +90,19 @@ void fill_random(Framebuffer& fb, std::mt19937& rng) {
 }
 
 std::string first_difference(const Framebuffer& a, const Framebuffer& b) {
+    const int bpp = a.format_info().bytes_per_pixel;
     for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x) {
-            const Rgba8 p = a.color_row(y)[x], q = b.color_row(y)[x];
-            if (std::memcmp(&p, &q, 4) != 0)
-                return "colour at " + std::to_string(x) + "," + std::to_string(y) + ": " +
-                       std::to_string(p.r) + " " + std::to_string(p.g) + " " + std::to_string(p.b) +
-                       " " + std::to_string(p.a) + " vs " + std::to_string(q.r) + " " +
-                       std::to_string(q.g) + " " + std::to_string(q.b) + " " + std::to_string(q.a);
+            const auto* p = reinterpret_cast<const std::uint8_t*>(a.color_row_bytes(y)) + x * bpp;
+            const auto* q = reinterpret_cast<const std::uint8_t*>(b.color_row_bytes(y)) + x * bpp;
+            if (std::memcmp(p, q, static_cast<std::size_t>(bpp)) != 0) {
+                std::ostringstream out;
+                out << "colour at " << x << "," << y << ":";
+                for (int k = 0; k < bpp; ++k) out << " " << int{p[k]};
+                out << " vs";
+                for (int k = 0; k < bpp; ++k) out << " " << int{q[k]};
+                return out.str();
+            }
             if (a.depth(x, y) != b.depth(x, y))
                 return "depth at " + std::to_string(x) + "," + std::to_string(y);
             if (a.stencil(x, y) != b.stencil(x, y))
@@ -191,7 +199,10 @@ int run(unsigned seed) {
         lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(4 + k);
 
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
-    FramebufferConfig cfg{w, h, PixelFormat::Rgba8};
+    // RGBA8 mostly; RGB565 (dithered or not) now and then.
+    const bool rgb565 = r.pick(4) == 0;
+    FramebufferConfig cfg{w, h, rgb565 ? PixelFormat::Rgb565 : PixelFormat::Rgba8};
+    if (rgb565) state.fragment.dither = r.pick(3) != 0;
     cfg.depth_bits = r.pick(3) == 0 ? 16 : 24;
     cfg.stencil_bits = 8;
     Framebuffer fast(cfg);
