@@ -538,6 +538,20 @@ HWY_INLINE void StoreRgb565(const Color& c, VF threshold, MI live, std::byte* ro
     hn::StoreU(hn::DemoteTo(d16, hn::IfThenElse(live, packed, old)), d16, at);
 }
 
+// store_generic's RGBA32F replace: the colour (clamped when fragment colours are) as the four
+// floats of each live pixel; the others are written back as they were.
+HWY_INLINE void StoreRgba32f(const Color& c, bool clamp, MI live, std::byte* row) {
+    const DF df;
+    auto* at = reinterpret_cast<float*>(row);
+    VF r, g, b, a;
+    hn::LoadInterleaved4(df, at, r, g, b, a);
+    const MF m = hn::RebindMask(df, live);
+    const auto pick = [&](VF v, VF old) {
+        return hn::IfThenElse(m, clamp ? Clamp01(df, v) : v, old);
+    };
+    hn::StoreInterleaved4(pick(c.r, r), pick(c.g, g), pick(c.b, b), pick(c.a, a), df, at);
+}
+
 // One pixel row of a step: where it is, what it covers, its texture coordinates.
 struct Row {
     bool active = false; // inside the triangle's rectangle (its memory may be touched)
@@ -720,6 +734,11 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                     if (hn::AllFalse(di, row.live)) continue;
                 }
                 if (!chain.store) continue;
+                if (chain.rgba32f) {
+                    StoreRgba32f(c, chain.clamp, row.live,
+                                 ctx.target->color_row_bytes(row.y) + 16 * start);
+                    continue;
+                }
                 if (chain.rgb565) {
                     // dither_threshold(dither, x, y) of each lane: the row's 4-periodic pattern,
                     // from the step's start (even: phase 0 or 2).

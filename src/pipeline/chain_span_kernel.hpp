@@ -4,8 +4,9 @@
 //   [early depth] -> flat or smooth shading [+ secondary colour] -> [2D textures on any units,
 //   each through a REPLACE / MODULATE / ADD / DECAL environment] -> [colour sum] -> [fog] -> [alpha
 //   test]
-//   -> [stencil test with the depth test, 8-bit stencil, or late depth] -> the RGBA8 store
-//   (replacing or blending in exact 8-bit arithmetic, or none with every colour masked off),
+//   -> [stencil test with the depth test, 8-bit stencil, or late depth] -> the store (RGBA8
+//   replacing or blending in exact 8-bit arithmetic, RGB565 replacing with or without the
+//   ordered dither, RGBA32F replacing, or none with every colour masked off),
 // each texture one FastSampler prepares (REPEAT on power-of-two levels or CLAMP_TO_EDGE, every
 // filter, all levels). It draws a quad row (two pixel rows) at a time, a vector of pixels per
 // row per step, so a step holds whole 2x2 quads and the LOD's derivatives are lane differences,

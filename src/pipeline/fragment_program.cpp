@@ -306,11 +306,14 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     const FragmentState& f = state.fragment;
     const auto shade = static_cast<ShadeModel>(key.shade);
     if (shade == ShadeModel::Phong || p.format == nullptr ||
-        (p.format->format != PixelFormat::Rgba8 && p.format->format != PixelFormat::Rgb565) ||
+        (p.format->format != PixelFormat::Rgba8 && p.format->format != PixelFormat::Rgb565 &&
+         p.format->format != PixelFormat::Rgba32F) ||
         !(p.mask.all() || p.mask.none()) || (p.depth_on && p.depth_max == kDepth32FMax))
         return c;
     c.rgb565 = p.format->format == PixelFormat::Rgb565;
+    c.rgba32f = p.format->format == PixelFormat::Rgba32F;
     c.dither = p.dither;
+    c.clamp = p.clamp;
     if (p.dither && !c.rgb565) return c; // (RGBA8 is never dithered: dither.hpp)
     // Textures: every sampling unit prepared, and the environment chain FastTexEnv's, unit for
     // unit.
@@ -351,7 +354,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     c.late_depth = !c.stencil && p.depth_on && !c.early_depth && next(depth);
     if (p.depth_on && !c.early_depth && !c.late_depth && !c.stencil) return c;
     c.store = !p.mask.none();
-    if (c.rgb565) { // RGB565: the replacing store (blending there is in float: the quad chain)
+    if (c.rgb565 || c.rgba32f) { // the replacing store (their blending is in float: the quad chain)
         if (c.store && !next(&store_generic<StoreMode::Replace>)) return c;
     } else {
         c.blend = c.store && next(&store_rgba8<StoreMode::BlendFixed>);

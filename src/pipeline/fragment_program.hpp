@@ -46,6 +46,8 @@ struct SpanChain {
     bool blend = false;      // blend_fixed<8>, else the colour replaces the pixel
     bool rgb565 = false;     // the target is RGB565 (replace only), dithered when `dither`
     bool dither = false;
+    bool rgba32f = false; // the target is RGBA32F (replace only), clamped when `clamp`
+    bool clamp = true;
 };
 
 inline constexpr int kMaxFragmentStages = 11; // 9 at most with the occlusion count; spare

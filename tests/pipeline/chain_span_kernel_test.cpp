@@ -6,8 +6,8 @@
 // and per vertex, the alpha test, every blend factor and equation, two-sided stencil with every
 // function and operation and masks (with colour writes off too), depth tests early and late on 16-
 // and 24-bit buffers of random contents, flat and smooth colours, untextured draws, RGBA8 and
-// RGB565 (dithered or not) targets. Colour, depth and stencil planes must be identical, on every
-// compiled Highway target.
+// RGB565 (dithered or not) and RGBA32F (clamped or not) targets. Colour, depth and stencil planes
+// must be identical, on every compiled Highway target.
 #include "every_simd_target.hpp"
 #include "pipeline/chain_span_kernel.hpp"
 #include "pipeline/fragment_program.hpp"
@@ -199,10 +199,15 @@ int run(unsigned seed) {
         lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(4 + k);
 
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
-    // RGBA8 mostly; RGB565 (dithered or not) now and then.
-    const bool rgb565 = r.pick(4) == 0;
-    FramebufferConfig cfg{w, h, rgb565 ? PixelFormat::Rgb565 : PixelFormat::Rgba8};
+    // RGBA8 mostly; RGB565 (dithered or not) and RGBA32F (clamped or not) now and then.
+    const int kind = r.pick(6);
+    const bool rgb565 = kind == 0, rgba32f = kind == 1;
+    FramebufferConfig cfg{w, h,
+                          rgb565    ? PixelFormat::Rgb565
+                          : rgba32f ? PixelFormat::Rgba32F
+                                    : PixelFormat::Rgba8};
     if (rgb565) state.fragment.dither = r.pick(3) != 0;
+    if (rgba32f) state.fragment.clamp_fragment_color = r.pick(2) == 0;
     cfg.depth_bits = r.pick(3) == 0 ? 16 : 24;
     cfg.stencil_bits = 8;
     Framebuffer fast(cfg);
@@ -214,7 +219,7 @@ int run(unsigned seed) {
     ctx.raster = lay;
     ctx.program = &program;
     ctx.clamp_vertex_color = state.clamp_vertex_color;
-    ctx.clamp_fragment_color = true;
+    ctx.clamp_fragment_color = program.clamp; // as the renderer sets it
     const int tile = std::array<int, 4>{5, 8, 16, 64}[static_cast<std::size_t>(r.pick(4))];
     const float range = std::array<float, 3>{1.5f, 8, 300}[static_cast<std::size_t>(r.pick(3))];
     for (int n = 0; n < 8; ++n) {
