@@ -733,6 +733,8 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                                   row.live, ctx.target->depth_row(row.y) + start);
                     if (hn::AllFalse(di, row.live)) continue;
                 }
+                if (chain.count) // the occlusion query's count: the lanes every test kept
+                    q.samples_passed += static_cast<std::uint64_t>(hn::CountTrue(di, row.live));
                 if (!chain.store) continue;
                 if (chain.rgba32f) {
                     StoreRgba32f(c, chain.clamp, row.live,
@@ -751,12 +753,19 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                 }
                 Rgba8* pixels_at = ctx.target->color_row(row.y) + start;
                 Codes src{{Unorm8(c.r), Unorm8(c.g), Unorm8(c.b), alpha}};
-                if (chain.blend) {
-                    const VI dst = hn::BitCast(
-                        di, hn::LoadU(DU(), reinterpret_cast<const std::uint32_t*>(pixels_at)));
-                    src = BlendFixed(p.blend, p.blend_constant8, src, Unpack(dst));
+                const bool masked = chain.write_mask != ~0u;
+                const VI dst =
+                    chain.blend || masked
+                        ? hn::BitCast(di, hn::LoadU(DU(), reinterpret_cast<const std::uint32_t*>(
+                                                              pixels_at)))
+                        : hn::Zero(di);
+                if (chain.blend) src = BlendFixed(p.blend, p.blend_constant8, src, Unpack(dst));
+                VI pixels = PackRgba8(src.c[0], src.c[1], src.c[2], src.c[3]);
+                if (masked) { // the colour mask keeps the stored bytes it masks
+                    const VI keep = hn::Set(di, static_cast<std::int32_t>(chain.write_mask));
+                    pixels = hn::Or(hn::And(pixels, keep), hn::AndNot(keep, dst));
                 }
-                StorePixels(PackRgba8(src.c[0], src.c[1], src.c[2], src.c[3]), row.live, pixels_at);
+                StorePixels(pixels, row.live, pixels_at);
             }
         }
     }

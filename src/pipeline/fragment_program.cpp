@@ -308,8 +308,12 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     if (shade == ShadeModel::Phong || p.format == nullptr ||
         (p.format->format != PixelFormat::Rgba8 && p.format->format != PixelFormat::Rgb565 &&
          p.format->format != PixelFormat::Rgba32F) ||
-        !(p.mask.all() || p.mask.none()) || (p.depth_on && p.depth_max == kDepth32FMax))
+        (p.depth_on && p.depth_max == kDepth32FMax))
         return c;
+    // A partial colour mask: RGBA8 keeps the masked bytes; the other formats take the quad chain.
+    if (!(p.mask.all() || p.mask.none()) && p.format->format != PixelFormat::Rgba8) return c;
+    c.write_mask = (p.mask.r ? 0xFFu : 0u) | (p.mask.g ? 0xFF00u : 0u) |
+                   (p.mask.b ? 0xFF0000u : 0u) | (p.mask.a ? 0xFF000000u : 0u);
     c.rgb565 = p.format->format == PixelFormat::Rgb565;
     c.rgba32f = p.format->format == PixelFormat::Rgba32F;
     c.dither = p.dither;
@@ -360,6 +364,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
         c.blend = c.store && next(&store_rgba8<StoreMode::BlendFixed>);
         if (c.store && !c.blend && !next(&store_rgba8<StoreMode::Replace>)) return c;
     }
+    c.count = next(&count_samples_stage);
     c.on = i == p.stage_count;
     return c;
 }

@@ -48,6 +48,8 @@ struct SpanChain {
     bool dither = false;
     bool rgba32f = false; // the target is RGBA32F (replace only), clamped when `clamp`
     bool clamp = true;
+    std::uint32_t write_mask = ~0u; // RGBA8: the bytes the colour mask writes
+    bool count = false;             // ARB_occlusion_query: the surviving lanes are counted
 };
 
 inline constexpr int kMaxFragmentStages = 11; // 9 at most with the occlusion count; spare

@@ -152,6 +152,9 @@ void random_fragment_ops(Random& r, RenderState& state) {
         }
         if (r.pick(2) == 0) f.color_mask = {false, false, false, false}; // a stencil pass
     }
+    if (r.pick(5) == 0) // a partial colour mask
+        f.color_mask = {r.pick(2) == 0, r.pick(2) == 0, r.pick(2) == 0, r.pick(2) == 0};
+    state.count_samples = r.pick(5) == 0; // an occlusion query counts
 }
 
 // One seed: a texture and state, a buffer, triangles drawn by both routines tile by tile.
@@ -258,7 +261,10 @@ int run(unsigned seed) {
                 ctx.target = &ref;
                 raster_triangle<&process_chain>(t, rect, ctx, qr);
             }
-        const std::string d = first_difference(fast, ref);
+        std::string d = first_difference(fast, ref);
+        if (d.empty() && qf.samples_passed != qr.samples_passed)
+            d = "samples passed " + std::to_string(qf.samples_passed) + " vs " +
+                std::to_string(qr.samples_passed);
         EXPECT_EQ(d, "") << "seed " << seed << " triangle " << n << " (kernel "
                          << program.span_chain.on << ", tile " << tile << ", range " << range
                          << ")";
@@ -312,9 +318,9 @@ TEST(ChainSpanKernel, CoversOnlyTheChainsItImplements) {
     EXPECT_TRUE(make_fragment_program(stencil, stencil.key(), lay, Framebuffer(with_stencil),
                                       FragmentOptions{})
                     .span_chain.on);
-    RenderState masked = state;
+    RenderState masked = state; // RGBA8 keeps the masked bytes in the kernel
     masked.fragment.color_mask = {true, false, true, true};
-    EXPECT_FALSE(covers(masked));
+    EXPECT_TRUE(covers(masked));
     RenderState logic = state;
     logic.fragment.logic_op_enabled = true;
     EXPECT_FALSE(covers(logic));
