@@ -6,10 +6,12 @@
  *
  * Each workload draws frames into an RGBA8 + 24-bit depth OSMesa buffer until S seconds have
  * passed (at least 3 frames after one warm-up frame) and prints one line:
- *   <workload> <frames> <ms per frame> <checksum>
+ *   <workload> <frames> <ms per frame> <checksum> <fragments a frame writes>
+ * (the last from one more, untimed frame under a GL_SAMPLES_PASSED query).
  * The checksum (a sum over the last frame) shows that both libraries drew something alike; it is
  * not compared, since the images differ by rounding. */
 #define _POSIX_C_SOURCE 199309L
+#define GL_GLEXT_PROTOTYPES 1 /* GL 1.5 occlusion queries */
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -115,7 +117,7 @@ static void lit_spheres_frame(int size) {
         }
 }
 
-/* --- fill: fill rate, eight overlapping full-screen Gouraud quads with depth test ------------- */
+/* --- fill: eight overlapping full-screen Gouraud quads with depth test, the first in front ---- */
 
 static void fill_setup(int size) {
     begin_view(size, 1);
@@ -127,7 +129,9 @@ static void fill_frame(int size) {
     (void)size;
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int layer = 0; layer < 8; ++layer) {
-        const float z = 0.9f - 0.2f * (float)layer; /* each layer in front: every fragment writes */
+        /* glOrtho's depth grows as eye z falls: each layer lies behind the one before, so the
+         * first is written and the other seven fail LEQUAL (an occlusion query counts 512^2). */
+        const float z = 0.9f - 0.2f * (float)layer;
         glBegin(GL_QUADS);
         glColor3f(0.1f * (float)layer, 0.2f, 0.9f);
         glVertex3f(-1, -1, z);
@@ -693,8 +697,8 @@ static void fill_rgba_float_frame(int size) {
 static const Workload workloads[] = {
     {"lit_spheres", "36 spheres x 1536 triangles, 2 lights, colour material, display list",
      lit_spheres_setup, lit_spheres_frame, 0},
-    {"fill", "8 full-screen Gouraud quads, depth test, each layer in front", fill_setup, fill_frame,
-     0},
+    {"fill", "8 full-screen Gouraud quads, depth test, the first in front (7 rejected)", fill_setup,
+     fill_frame, 0},
     {"textured", "4 tilted full-screen quads, 256^2 RGBA texture, trilinear, MODULATE",
      textured_setup, textured_frame, 0},
     {"textured_fog_blend", "textured + linear fog + SRC_ALPHA blending", textured_fog_blend_setup,
@@ -775,8 +779,20 @@ static int run(const Workload* w, int size, double seconds) {
         ++frames;
         elapsed = now_seconds() - start;
     }
+    /* One more frame, untimed, under an occlusion query: the fragments a frame writes (passing
+     * every test), for fragments per second. */
+    GLuint query = 0;
+    glGenQueries(1, &query);
+    glBeginQuery(GL_SAMPLES_PASSED, query);
+    w->frame(size);
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint fragments = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &fragments);
+    glDeleteQueries(1, &query);
+    glFinish();
     const GLenum error = glGetError();
-    printf("%s %d %.3f %lu\n", w->name, frames, 1e3 * elapsed / frames, checksum(buffer, size));
+    printf("%s %d %.3f %lu %u\n", w->name, frames, 1e3 * elapsed / frames, checksum(buffer, size),
+           fragments);
     fflush(stdout);
     OSMesaDestroyContext(ctx);
     free(buffer);

@@ -4,8 +4,9 @@
 # lower is better). Candela and llvmpipe run at 1 and at 2 threads (CANDELA_THREADS,
 # LP_NUM_THREADS); softpipe has one.
 #   bench/gl/run.sh [BUILD_DIR] [--size N] [--seconds S] [WORKLOAD ...]
-# The last two columns are Candela's time over llvmpipe's at the same thread count (lower is
-# better; the issues' targets are 0.5), with their geometric mean over the workloads run.
+# Then Candela's time over llvmpipe's at the same thread count (lower is better; the issues'
+# targets are 0.5), with their geometric mean over the workloads run, and Candela's millions of
+# fragments written per second (from an occlusion query over one more frame).
 set -euo pipefail
 build=${1:-build/release}
 shift || true
@@ -23,12 +24,13 @@ for ((i = 0; i < ${#args[@]}; i++)); do
   *) only+="${only:+|}${args[i]}" ;;
   esac
 done
-declare -A ms
+declare -A ms frags
 run() { # label, then env assignments and the program
   local label=$1
   shift
-  while read -r name frames per_frame _checksum; do
+  while read -r name frames per_frame _checksum fragments; do
     ms["$label,$name"]=$per_frame
+    frags["$label,$name"]=${fragments:-0}
   done < <(env "$@" "${args[@]}")
 }
 run "Candela 1t" CANDELA_THREADS=1 "$dir/gl_workloads_candela"
@@ -40,9 +42,9 @@ run "softpipe" GALLIUM_DRIVER=softpipe "$dir/gl_workloads_mesa"
 labels=("Candela 1t" "Candela 2t" "llvmpipe 1t" "llvmpipe 2t" "softpipe")
 printf '| workload (ms/frame) |'
 for l in "${labels[@]}"; do printf ' %s |' "$l"; done
-printf ' Candela/llvmpipe 1t | Candela/llvmpipe 2t |\n|---|'
+printf ' Candela/llvmpipe 1t | Candela/llvmpipe 2t | Candela 1t / 2t Mfragments/s |\n|---|'
 for _ in "${labels[@]}"; do printf -- '---:|'; done
-printf -- '---:|---:|\n'
+printf -- '---:|---:|---:|\n'
 # The ratios (lower is better; 0.5 is twice as fast as llvmpipe) and their geometric means.
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a > 0 && b > 0) printf "%.2f", a / b; else printf "n/a" }'; }
 log_sum1=0 log_sum2=0 count=0
@@ -51,7 +53,11 @@ while read -r name _; do
   for l in "${labels[@]}"; do printf ' %s |' "${ms["$l,$name"]:-n/a}"; done
   r1=$(ratio "${ms["Candela 1t,$name"]:-0}" "${ms["llvmpipe 1t,$name"]:-0}")
   r2=$(ratio "${ms["Candela 2t,$name"]:-0}" "${ms["llvmpipe 2t,$name"]:-0}")
-  printf ' %s | %s |\n' "$r1" "$r2"
+  # Fragments written a frame (an occlusion query's count) over the frame's time.
+  mfps() { awk -v f="$1" -v m="$2" 'BEGIN { if (f > 0 && m > 0) printf "%.0f", f / m / 1000; else printf "n/a" }'; }
+  printf ' %s | %s | %s / %s |\n' "$r1" "$r2" \
+    "$(mfps "${frags["Candela 1t,$name"]:-0}" "${ms["Candela 1t,$name"]:-0}")" \
+    "$(mfps "${frags["Candela 2t,$name"]:-0}" "${ms["Candela 2t,$name"]:-0}")"
   if [[ $r1 != n/a && $r2 != n/a ]]; then
     log_sum1=$(awk -v s="$log_sum1" -v r="$r1" 'BEGIN { print s + log(r) }')
     log_sum2=$(awk -v s="$log_sum2" -v r="$r2" 'BEGIN { print s + log(r) }')
@@ -62,5 +68,5 @@ if ((count > 0)); then
   printf '| geometric mean |'
   for _ in "${labels[@]}"; do printf ' |'; done
   awk -v a="$log_sum1" -v b="$log_sum2" -v n="$count" \
-    'BEGIN { printf " %.2f | %.2f |\n", exp(a / n), exp(b / n) }'
+    'BEGIN { printf " %.2f | %.2f | |\n", exp(a / n), exp(b / n) }'
 fi
