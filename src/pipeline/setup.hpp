@@ -29,6 +29,9 @@ struct WindowVertex {
 };
 
 struct TriangleSetup {
+    // Left as it is (not zeroed): setup_triangle writes every field the rasterizers read, and
+    // the batch's emplace_back would otherwise clear 1 KB a triangle for nothing.
+    TriangleSetup() {} // NOLINT(modernize-use-equals-default): = default would zero it
     PixelRect box; // covered pixels' bounding box, within the draw bounds
     bool front_facing;
     // Edge k: E(p) = dx*(py - ay) - dy*(px - ax) in sub-pixel units; inside when E + bias > 0.
@@ -41,6 +44,7 @@ struct TriangleSetup {
 };
 
 struct LineSetup {
+    LineSetup() {} // NOLINT(modernize-use-equals-default): as TriangleSetup, not zeroed
     PixelRect box;
     bool front_facing;
     bool x_major;
