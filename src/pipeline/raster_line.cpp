@@ -8,18 +8,6 @@
 
 namespace candela::pipeline {
 
-namespace {
-
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-    if (b < 0) {
-        a = -a;
-        b = -b;
-    }
-    return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
-} // namespace
-
 void raster_line(const LineSetup& ls, const PixelRect& tile, const DrawContext& ctx,
                  FragmentQuad& q) {
     if (ctx.line_smooth) return raster_line_smooth(ls, tile, ctx, q);

@@ -13,10 +13,6 @@ std::int64_t snap(double v) {
     return std::llround(c * static_cast<double>(kSubpixel));
 }
 
-std::int64_t floor_div(std::int64_t a, std::int64_t b) { // b > 0
-    return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
 // Pixels whose centre (p + 1/2) lies in the sub-pixel interval [lo, hi].
 void center_range(std::int64_t lo, std::int64_t hi, int& first, int& last) {
     first = static_cast<int>(-floor_div(-(lo - kSubpixel / 2), kSubpixel)); // ceil

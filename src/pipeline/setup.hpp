@@ -12,6 +12,16 @@
 
 namespace candela::pipeline {
 
+/// floor(a / b), b != 0, without overflow for any a (the rasterizers' integer rounding).
+constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    if (b < 0) {
+        a = -a;
+        b = -b;
+    }
+    const std::int64_t q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
 /// Window coordinates are clamped to +-kCoordLimit before snapping (they are inside the viewport
@@ -32,7 +42,7 @@ struct TriangleSetup {
     // Left as it is (not zeroed): setup_triangle writes every field the rasterizers read, and
     // the batch's emplace_back would otherwise clear 1 KB a triangle for nothing.
     TriangleSetup() {} // NOLINT(modernize-use-equals-default): = default would zero it
-    PixelRect box; // covered pixels' bounding box, within the draw bounds
+    PixelRect box;     // covered pixels' bounding box, within the draw bounds
     bool front_facing;
     // Edge k: E(p) = dx*(py - ay) - dy*(px - ax) in sub-pixel units; inside when E + bias > 0.
     std::int64_t ax[3], ay[3], dx[3], dy[3], bias[3];

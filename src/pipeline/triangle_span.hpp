@@ -18,12 +18,6 @@ struct PixelSpan {
     bool empty() const { return x0 >= x1; }
 };
 
-/// floor(a / b) for b > 0.
-constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-    const std::int64_t q = a / b;
-    return (a % b != 0 && a < 0) ? q - 1 : q;
-}
-
 /// The pixels of row y in [x0, x1) whose centres lie inside triangle t (the left-bottom fill
 /// convention is in t.bias). The products are those of the per-pixel test, so no overflow can
 /// happen that it avoids: setup clamps window coordinates to kCoordLimit.

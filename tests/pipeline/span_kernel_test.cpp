@@ -223,6 +223,8 @@ TEST(SpanKernel, FloorDivisionRoundsDown) {
     EXPECT_EQ(floor_div(-7, 2), -4);
     EXPECT_EQ(floor_div(-8, 2), -4);
     EXPECT_EQ(floor_div(0, 5), 0);
+    EXPECT_EQ(floor_div(7, -2), -4); // a negative divisor, as the line rasterizer passes
+    EXPECT_EQ(floor_div(-7, -2), 3);
 }
 
 TEST(SpanKernel, MatchesTheQuadReference) {
