@@ -742,12 +742,10 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                     continue;
                 }
                 if (chain.rgb565) {
-                    // dither_threshold(dither, x, y) of each lane: the row's 4-periodic pattern,
-                    // from the step's start (even: phase 0 or 2).
-                    alignas(64) float thresholds[64];
-                    for (int l = 0; l < lanes; ++l)
-                        thresholds[l] = dither_threshold(chain.dither, start + l, row.y);
-                    StoreRgb565(c, hn::Load(df, thresholds), row.live,
+                    // dither_threshold(dither, x, y) of each lane, prepared with the program.
+                    const float* thresholds =
+                        chain.thresholds[static_cast<std::size_t>(row.y & 3)].data() + (start & 3);
+                    StoreRgb565(c, hn::LoadU(df, thresholds), row.live,
                                 ctx.target->color_row_bytes(row.y) + 2 * start);
                     continue;
                 }

@@ -317,6 +317,10 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     c.rgb565 = p.format->format == PixelFormat::Rgb565;
     c.rgba32f = p.format->format == PixelFormat::Rgba32F;
     c.dither = p.dither;
+    for (int y = 0; y < 4; ++y)
+        for (std::size_t x = 0; x < c.thresholds[0].size(); ++x)
+            c.thresholds[static_cast<std::size_t>(y)][x] =
+                dither_threshold(p.dither, static_cast<int>(x), y);
     c.clamp = p.clamp;
     if (p.dither && !c.rgb565) return c; // (RGBA8 is never dithered: dither.hpp)
     // Textures: every sampling unit prepared, and the environment chain FastTexEnv's, unit for

@@ -46,6 +46,9 @@ struct SpanChain {
     bool blend = false;      // blend_fixed<8>, else the colour replaces the pixel
     bool rgb565 = false;     // the target is RGB565 (replace only), dithered when `dither`
     bool dither = false;
+    // dither_threshold(dither, x, y) at x = k for row y & 3, k < 68: a step starting at x reads
+    // its lanes' thresholds from [y & 3][x & 3] on (the pattern repeats every 4 pixels).
+    std::array<std::array<float, 68>, 4> thresholds{};
     bool rgba32f = false; // the target is RGBA32F (replace only), clamped when `clamp`
     bool clamp = true;
     std::uint32_t write_mask = ~0u; // RGBA8: the bytes the colour mask writes
