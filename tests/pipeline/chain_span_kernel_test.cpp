@@ -159,7 +159,10 @@ void random_fragment_ops(Random& r, RenderState& state) {
 
 // One seed: a texture and state, a buffer, triangles drawn by both routines tile by tile.
 // Returns how many draws the kernel covered.
-int run(unsigned seed) {
+// A target format every draw of a run uses, or (Any) one chosen at random.
+enum class Target { Any, Rgb565Dithered, Rgba32f };
+
+int run(unsigned seed, Target target = Target::Any) {
     Random r(seed);
     const bool pot = r.pick(3) != 0;
     RenderState state;
@@ -179,6 +182,10 @@ int run(unsigned seed) {
         state.fragment.tex_env[1].mode = modes[r.pick(3)];
     }
     random_fragment_ops(r, state);
+    if (target != Target::Any) { // what these targets' kernel path takes: no blending, no
+        state.fragment.blend.enabled = false; // alpha test (it is 8-bit fixed point)
+        state.fragment.alpha_test.enabled = false;
+    }
     if (r.pick(4) == 0) state.fragment.textures[0].lod_bias = r.uniform(-1, 1);
     state.depth.test_enabled = r.pick(3) != 0;
     state.depth.func = static_cast<CompareFunc>(r.pick(8));
@@ -204,12 +211,13 @@ int run(unsigned seed) {
     const int w = 20 + r.pick(90), h = 10 + r.pick(50);
     // RGBA8 mostly; RGB565 (dithered or not) and RGBA32F (clamped or not) now and then.
     const int kind = r.pick(6);
-    const bool rgb565 = kind == 0, rgba32f = kind == 1;
+    const bool rgb565 = target == Target::Any ? kind == 0 : target == Target::Rgb565Dithered;
+    const bool rgba32f = target == Target::Any ? kind == 1 : target == Target::Rgba32f;
     FramebufferConfig cfg{w, h,
                           rgb565    ? PixelFormat::Rgb565
                           : rgba32f ? PixelFormat::Rgba32F
                                     : PixelFormat::Rgba8};
-    if (rgb565) state.fragment.dither = r.pick(3) != 0;
+    if (rgb565) state.fragment.dither = target == Target::Rgb565Dithered || r.pick(3) != 0;
     if (rgba32f) state.fragment.clamp_fragment_color = r.pick(2) == 0;
     cfg.depth_bits = r.pick(3) == 0 ? 16 : 24;
     cfg.stencil_bits = 8;
@@ -277,6 +285,17 @@ TEST(ChainSpanKernel, MatchesTheQuadChain) {
     int covered = 0;
     for (unsigned seed = 1; seed <= 400; ++seed) covered += run(seed);
     EXPECT_GT(covered, 200); // most random states are the kernel's (the rest check the routing)
+}
+
+TEST(ChainSpanKernel, MatchesTheQuadChainIntoDitheredRgb565AndFloatBuffers) {
+    // Every draw into one of these formats, so the dither's per-pixel threshold and the float
+    // store are compared on many pixels (a threshold one pixel off fails here).
+    int covered = 0;
+    for (unsigned seed = 5000; seed < 5100; ++seed) {
+        covered += run(seed, Target::Rgb565Dithered);
+        covered += run(seed + 1000, Target::Rgba32f);
+    }
+    EXPECT_GT(covered, 100);
 }
 
 TEST(ChainSpanKernel, MatchesTheQuadChainOnEveryCompiledTarget) {
