@@ -569,7 +569,6 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
     if (r.empty()) return;
     const DF df;
     const DI di;
-    const DD dd;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const FragmentProgram& p = *ctx.program;
     const SpanChain& chain = p.span_chain;
@@ -588,10 +587,7 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
     const auto alpha_ref = static_cast<std::int32_t>(
         std::floor(static_cast<double>(saturate(p.alpha.ref)) * 255.0 + 0.5));
 
-    // Lane numbers, made once: Iota builds its vector through memory, too slow per step. The
-    // sums with the step's start are exact, so each lane's (px + 0.5) is the reference's.
-    const VI lane_index = hn::Iota(di, 0);
-    const VD lane_offset = hn::Iota(dd, 0.0);
+    const LaneNumbers lane_numbers = MakeLaneNumbers();
     for (int y = r.y0 & ~1; y < r.y1; y += 2) {
         PixelSpan spans[2];
         for (int j = 0; j < 2; ++j)
@@ -612,11 +608,7 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                 reference(tri, clip_rect(PixelRect{x, y, x + lanes, y + 2}, r), ctx, q);
                 continue;
             }
-            const VI px = hn::Add(lane_index, hn::Set(di, start));
-            const VD fx_lo =
-                hn::Sub(hn::Add(lane_offset, hn::Set(dd, start + 0.5)), hn::Set(dd, tri.ox));
-            const VD fx_hi = hn::Sub(hn::Add(lane_offset, hn::Set(dd, start + lanes / 2 + 0.5)),
-                                     hn::Set(dd, tri.ox));
+            const auto [px, fx_lo, fx_hi] = StepAt(lane_numbers, start, tri.ox);
             const VF gx = PlaneX(fx_lo, fx_hi);
             Row rows[2];
             bool too_large = false;

@@ -92,10 +92,7 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
     const PixelRect r = clip_rect(t.box, tile);
     if (r.empty()) return;
     const DI di;
-    const DU du;
-    const DD dd;
     const int lanes = static_cast<int>(hn::Lanes(di));
-    const int half = lanes / 2;
     Framebuffer& fb = *ctx.target;
     const Channels ch = channels_of(ctx, key.color_sum);
     const bool flat = !ch.any_interpolated;
@@ -103,10 +100,7 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
     const bool depth = key.depth != DepthMode::Off;
     const bool depth_write = key.depth == DepthMode::TestAndWrite;
 
-    // Lane numbers, made once: Iota builds its vector through memory, too slow per step. The
-    // sums with the step's start are exact, so each lane's (px + 0.5) is the reference's.
-    const VI lane_index = hn::Iota(di, 0);
-    const VD lane_offset = hn::Iota(dd, 0.0);
+    const LaneNumbers lane_numbers = MakeLaneNumbers();
     for (int y = r.y0; y < r.y1; ++y) {
         const PixelSpan span = triangle_row_span(t, y, r.x0, r.x1);
         if (span.empty()) continue;
@@ -126,12 +120,8 @@ void RasterSpansImpl(const TriangleSetup& t, const PixelRect& tile, const DrawCo
                     break;
                 }
             }
-            const VI px = hn::Add(lane_index, hn::Set(di, start));
+            const auto [px, fx_lo, fx_hi] = StepAt(lane_numbers, start, t.ox);
             MI live = hn::And(hn::Gt(px, hn::Set(di, x - 1)), hn::Lt(px, hn::Set(di, span.x1)));
-            const VD fx_lo =
-                hn::Sub(hn::Add(lane_offset, hn::Set(dd, start + 0.5)), hn::Set(dd, t.ox));
-            const VD fx_hi =
-                hn::Sub(hn::Add(lane_offset, hn::Set(dd, start + half + 0.5)), hn::Set(dd, t.ox));
             if (depth) {
                 live = DepthStep(t, zy, fx_lo, fx_hi, static_cast<double>(kDepthMax), key.func,
                                  depth_write, live, depth_row + start);

@@ -111,6 +111,31 @@ HWY_INLINE MI DepthPasses(CompareFunc f, VI z, VI stored) {
     return hn::Eq(z, z);
 }
 
+// Lane numbers, made once per triangle: Iota builds its vector through memory, too slow per
+// step. The sums with a step's start are exact, so each lane's px + 0.5 is the reference's.
+// (Made by a function: an implicit constructor would not carry the target's instruction set.)
+struct LaneNumbers {
+    VI index;
+    VD offset;
+};
+HWY_INLINE LaneNumbers MakeLaneNumbers() {
+    return {hn::Iota(DI(), 0), hn::Iota(DD(), 0.0)};
+}
+
+// A step of lanes from pixel `start`: each lane's x, and fx = (x + 0.5) - ox (raster.hpp) in
+// double, the lower half of the lanes in `lo`.
+struct StepX {
+    VI px;
+    VD fx_lo, fx_hi;
+};
+HWY_INLINE StepX StepAt(const LaneNumbers& n, int start, double ox) {
+    const DD dd;
+    const int half = static_cast<int>(hn::Lanes(dd));
+    return {hn::Add(n.index, hn::Set(DI(), start)),
+            hn::Sub(hn::Add(n.offset, hn::Set(dd, start + 0.5)), hn::Set(dd, ox)),
+            hn::Sub(hn::Add(n.offset, hn::Set(dd, start + half + 0.5)), hn::Set(dd, ox))};
+}
+
 // The lanes' x offsets from the planes' reference point as floats (raster.hpp: gx = float(fx)).
 HWY_INLINE VF PlaneX(VD fx_lo, VD fx_hi) {
     return ToFloat(fx_lo, fx_hi);
