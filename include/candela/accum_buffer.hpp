@@ -9,6 +9,7 @@
 #include "candela/color.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -54,6 +55,18 @@ class AccumBuffer {
     /// colour path (pixel ownership, scissor, dither and colour mask only, spec 4.2.4).
     std::vector<Rgba> return_colors(float value, PixelRect rect) const;
 
+    /// ACCUM (op Accum) or LOAD (op Load) from 8-bit RGBA colours, the same values as accum /
+    /// load with colours k / 255: `colors` points at the read buffer's pixel (rect.x, rect.y),
+    /// 4 bytes a pixel, and row y + 1 is `row_pitch` bytes after row y (negative for top-down
+    /// buffers). SIMD (framebuffer/accum_kernel). std::out_of_range as accum, and
+    /// std::invalid_argument for another op.
+    void accum_unorm8(AccumOp op, float value, PixelRect rect, const std::uint8_t* colors,
+                      std::ptrdiff_t row_pitch);
+    /// RETURN into an RGBA8 buffer, every channel written: to_rgba8(return_colors(...)) per
+    /// pixel, stored at `out` (pixel (rect.x, rect.y)) with rows `row_pitch` bytes apart.
+    void return_unorm8(float value, PixelRect rect, std::uint8_t* out,
+                       std::ptrdiff_t row_pitch) const;
+
     /// One entry point by op; Return is not an in-place op (use return_colors), so it throws.
     void apply(AccumOp op, float value, std::span<const Rgba> colors, PixelRect rect);
 
@@ -63,8 +76,8 @@ class AccumBuffer {
   private:
     std::size_t index(int x, int y) const;
     void check_rect(PixelRect rect, const char* what) const;
-    template <class F>
-    void for_each(PixelRect rect, F f);
+    std::int16_t* row_cells(int x, int y) { return values_[index(x, y)].data(); }
+    const std::int16_t* row_cells(int x, int y) const { return values_[index(x, y)].data(); }
 
     int width_, height_;
     std::vector<std::array<std::int16_t, 4>> values_;

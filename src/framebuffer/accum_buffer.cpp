@@ -2,6 +2,10 @@
 
 #include "candela/accum_buffer.hpp"
 
+#include "framebuffer/accum_kernel.hpp"
+
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -63,21 +67,14 @@ void AccumBuffer::check_rect(PixelRect r, const char* what) const {
                                 std::to_string(height_));
 }
 
-template <class F>
-void AccumBuffer::for_each(PixelRect r, F f) {
-    // The rectangle is checked once by the caller: rows are walked without per-pixel checks.
-    std::size_t k = 0;
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        Cell* row = values_.data() +
-                    static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                    static_cast<std::size_t>(r.x);
-        for (int x = 0; x < r.width; ++x, ++k) row[x] = encode_cell(f(decode_cell(row[x]), k));
-    }
-}
-
 void AccumBuffer::clear(Rgba color, PixelRect rect) {
     check_rect(rect, "clear");
-    for_each(rect, [&](Rgba, std::size_t) { return color; });
+    if (rect.width == 0 || rect.height == 0) return;
+    const Cell cell = encode_cell(color);
+    for (int y = rect.y; y < rect.y + rect.height; ++y) {
+        Cell* row = values_.data() + index(rect.x, y);
+        std::fill(row, row + rect.width, cell);
+    }
 }
 
 namespace {
@@ -90,36 +87,69 @@ void check_colors(std::span<const Rgba> colors, PixelRect r, const char* what) {
 }
 } // namespace
 
+// ACCUM and LOAD from float colours (any colour buffer): the reference the 8-bit runs repeat.
 void AccumBuffer::accum(float value, std::span<const Rgba> colors, PixelRect rect) {
     check_rect(rect, "accum");
     check_colors(colors, rect, "accum");
-    for_each(rect, [&](Rgba a, std::size_t k) {
-        const Rgba c = colors[k];
-        return Rgba{a.r + value * c.r, a.g + value * c.g, a.b + value * c.b, a.a + value * c.a};
-    });
+    if (rect.width == 0) return;
+    std::size_t k = 0;
+    for (int y = rect.y; y < rect.y + rect.height; ++y) {
+        Cell* row = values_.data() + index(rect.x, y);
+        for (int x = 0; x < rect.width; ++x, ++k) {
+            const Rgba a = decode_cell(row[x]), c = colors[k];
+            row[x] = encode_cell(
+                {a.r + value * c.r, a.g + value * c.g, a.b + value * c.b, a.a + value * c.a});
+        }
+    }
 }
 
 void AccumBuffer::load(float value, std::span<const Rgba> colors, PixelRect rect) {
     check_rect(rect, "load");
     check_colors(colors, rect, "load");
-    for_each(rect, [&](Rgba, std::size_t k) {
-        const Rgba c = colors[k];
-        return Rgba{value * c.r, value * c.g, value * c.b, value * c.a};
-    });
+    if (rect.width == 0) return;
+    std::size_t k = 0;
+    for (int y = rect.y; y < rect.y + rect.height; ++y) {
+        Cell* row = values_.data() + index(rect.x, y);
+        for (int x = 0; x < rect.width; ++x, ++k) {
+            const Rgba c = colors[k];
+            row[x] = encode_cell({value * c.r, value * c.g, value * c.b, value * c.a});
+        }
+    }
 }
 
+void AccumBuffer::accum_unorm8(AccumOp op, float value, PixelRect rect, const std::uint8_t* colors,
+                               std::ptrdiff_t row_pitch) {
+    if (op != AccumOp::Accum && op != AccumOp::Load)
+        throw std::invalid_argument("AccumBuffer::accum_unorm8: the op is ACCUM or LOAD");
+    check_rect(rect, "accum_unorm8");
+    if (rect.width == 0) return;
+    const auto channels = static_cast<std::size_t>(rect.width) * 4;
+    for (int y = 0; y < rect.height; ++y)
+        accum_kernel::accumulate_unorm8(row_cells(rect.x, rect.y + y), colors + y * row_pitch,
+                                        channels, value, op == AccumOp::Load);
+}
+
+// ADD and MULT: encode(decode(c) + value) and encode(decode(c) * value), channel by channel.
 void AccumBuffer::add(float value, PixelRect rect) {
     check_rect(rect, "add");
-    for_each(rect, [&](Rgba a, std::size_t) {
-        return Rgba{a.r + value, a.g + value, a.b + value, a.a + value};
-    });
+    for (int y = rect.y; y < rect.y + rect.height && rect.width > 0; ++y)
+        accum_kernel::add_or_mult(row_cells(rect.x, y), static_cast<std::size_t>(rect.width) * 4,
+                                  value, false);
 }
 
 void AccumBuffer::mult(float value, PixelRect rect) {
     check_rect(rect, "mult");
-    for_each(rect, [&](Rgba a, std::size_t) {
-        return Rgba{a.r * value, a.g * value, a.b * value, a.a * value};
-    });
+    for (int y = rect.y; y < rect.y + rect.height && rect.width > 0; ++y)
+        accum_kernel::add_or_mult(row_cells(rect.x, y), static_cast<std::size_t>(rect.width) * 4,
+                                  value, true);
+}
+
+void AccumBuffer::return_unorm8(float value, PixelRect rect, std::uint8_t* out,
+                                std::ptrdiff_t row_pitch) const {
+    check_rect(rect, "return_unorm8");
+    for (int y = 0; y < rect.height && rect.width > 0; ++y)
+        accum_kernel::return_unorm8(row_cells(rect.x, rect.y + y), out + y * row_pitch,
+                                    static_cast<std::size_t>(rect.width) * 4, value);
 }
 
 std::vector<Rgba> AccumBuffer::return_colors(float value, PixelRect rect) const {

@@ -353,18 +353,16 @@ void Framebuffer::accum(AccumOp op, float value, std::optional<ViewportRect> sci
     switch (op) {
     case AccumOp::Accum:
     case AccumOp::Load: {
+        if (rgba8_) { // read_color's k / 255, straight from the rows in SIMD
+            accum_->accum_unorm8(op, value, pr,
+                                 reinterpret_cast<const std::uint8_t*>(color_row(r.y) + r.x),
+                                 color_pitch_);
+            return;
+        }
         std::vector<Rgba> colors;
         colors.reserve(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height));
-        for (int y = r.y; y < r.y + r.height; ++y) {
-            if (rgba8_) { // read_color's k / 255 straight from the row; already in [0, 1]
-                const Rgba8* row = color_row(y) + r.x;
-                for (int x = 0; x < r.width; ++x)
-                    colors.push_back({row[x].r / 255.0f, row[x].g / 255.0f, row[x].b / 255.0f,
-                                      row[x].a / 255.0f});
-                continue;
-            }
+        for (int y = r.y; y < r.y + r.height; ++y)
             for (int x = r.x; x < r.x + r.width; ++x) colors.push_back(clamp01(read_color(x, y)));
-        }
         accum_->apply(op, value, colors, pr);
         return;
     }
@@ -374,16 +372,14 @@ void Framebuffer::accum(AccumOp op, float value, std::optional<ViewportRect> sci
         return;
     case AccumOp::Return: {
         if (mask.none()) return;
-        const std::vector<Rgba> out = accum_->return_colors(value, pr);
-        std::size_t i = 0;
-        // 8-bit channels are not dithered (dithers_channel): store_color's rounding, by row.
+        // 8-bit channels are not dithered (dithers_channel): store_color's rounding, in SIMD.
         if (rgba8_ && mask.all() && !dithers_channel(8)) {
-            for (int y = r.y; y < r.y + r.height; ++y) {
-                Rgba8* row = color_row(y) + r.x;
-                for (int x = 0; x < r.width; ++x, ++i) row[x] = to_rgba8(out[i]);
-            }
+            accum_->return_unorm8(value, pr, reinterpret_cast<std::uint8_t*>(color_row(r.y) + r.x),
+                                  color_pitch_);
             return;
         }
+        const std::vector<Rgba> out = accum_->return_colors(value, pr);
+        std::size_t i = 0;
         for (int y = r.y; y < r.y + r.height; ++y)
             for (int x = r.x; x < r.x + r.width; ++x, ++i) {
                 const Rgba c = dither ? dither_for_format(*info_, out[i], x, y) : out[i];
