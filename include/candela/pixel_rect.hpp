@@ -11,6 +11,7 @@
 #include "candela/render_state.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace candela {
@@ -66,6 +67,12 @@ struct PixelRectangle {
     float zoom_x = 1, zoom_y = 1;
     /// Per group, width*height rows bottom-up; null: every fragment takes `color`.
     const Rgba* colors = nullptr;
+    /// Instead of `colors`: RGBA8 codes, group (i, j) at rgba8 + j * rgba8_row_bytes + 4 i (rows
+    /// bottom-up), code k standing for the float nearest k / 255 (what unpacking an UNSIGNED_BYTE
+    /// image gives). A rectangle whose fragment chain only stores into RGBA8 is then copied byte
+    /// for byte (the round trip k -> k / 255 -> k is exact); any other chain reads the floats.
+    const std::uint8_t* rgba8 = nullptr;
+    std::ptrdiff_t rgba8_row_bytes = 0;
     /// Per group window depth in [0,1]; null: every fragment takes `z`.
     const float* depths = nullptr;
     /// Per group, 0: no fragment (the zeros of a bitmap); null: every group makes fragments.

@@ -143,6 +143,10 @@ void draw_pixels(Context& ctx, const PixelStoreModes& modes, GLsizei w, GLsizei 
         for (std::size_t i = 0; i < n; ++i)
             colors[i] = clamp01(index_to_rgba(t, ctx.pixel_maps, idx[i]));
         r.colors = colors.data();
+    } else if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && color_transfer_is_identity(t)) {
+        // The client's bytes as they are: the renderer copies them when its chain only stores.
+        r.rgba8 = static_cast<const std::uint8_t*>(pixels) + modes.start_offset(w, 4, 1);
+        r.rgba8_row_bytes = static_cast<std::ptrdiff_t>(modes.row_stride(w, 4, 1));
     } else if (takes_bytes_path(format, type, pixels, t)) { // k / 255 by table, in [0, 1]
         std::vector<Rgba>& scratch = ctx.pixel_colors_scratch();
         scratch.resize(n);

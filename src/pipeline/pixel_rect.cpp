@@ -9,7 +9,9 @@
 #include "candela/pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace candela::pipeline {
@@ -26,6 +28,26 @@ PixelRect drawable_bounds(const RenderState& state, const Framebuffer& target) {
         b.x1 = std::min(b.x1, s.x + s.width), b.y1 = std::min(b.y1, s.y + s.height);
     }
     return b;
+}
+
+// Code k of an RGBA8 rectangle as the float nearest k / 255, as unpacking computes it.
+constexpr std::array<float, 256> kUnorm8Floats = [] {
+    std::array<float, 256> t{};
+    for (int k = 0; k < 256; ++k) t[static_cast<std::size_t>(k)] = static_cast<float>(k / 255.0);
+    return t;
+}();
+
+Rgba rgba8_color(const PixelRectangle& rect, std::size_t i, std::size_t j) {
+    const std::uint8_t* p =
+        rect.rgba8 + static_cast<std::ptrdiff_t>(j) * rect.rgba8_row_bytes + 4 * i;
+    return {kUnorm8Floats[p[0]], kUnorm8Floats[p[1]], kUnorm8Floats[p[2]], kUnorm8Floats[p[3]]};
+}
+
+// Whether the columns' source groups are consecutive (zoom 1): rows then copy in one go.
+bool consecutive(const std::vector<int>& source) {
+    for (std::size_t k = 0; k < source.size(); ++k)
+        if (source[k] != source[0] + static_cast<int>(k)) return false;
+    return !source.empty() && source[0] >= 0;
 }
 
 /// The first pixel whose centre is at or right of `edge`: ceil(edge - 0.5), kept in int range.
@@ -101,6 +123,30 @@ std::uint64_t draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& opti
     const int x0 = cols.first, x1 = cols.first + static_cast<int>(cols.source.size());
     const int y0 = rows.first, y1 = rows.first + static_cast<int>(rows.source.size());
     const auto w = static_cast<std::size_t>(rect.width);
+    const bool copies_rows = consecutive(cols.source);
+    if (rect.rgba8 && !rect.coverage && !rect.indices && stores_rgba8_unchanged(program)) {
+        // Byte for byte: the chain's clamp and round give every code back unchanged.
+        const auto n = static_cast<std::size_t>(y1 - y0);
+        const std::size_t count = cols.source.size();
+        pool.run((n + kBandRows - 1) / kBandRows, [&](std::size_t band, int) {
+            const std::size_t r0 = band * kBandRows, r1 = std::min(n, r0 + kBandRows);
+            for (std::size_t r = r0; r < r1; ++r) {
+                const int j = rows.source[r];
+                if (j < 0) continue;
+                auto* dst = reinterpret_cast<std::uint8_t*>(
+                    target.color_row(y0 + static_cast<int>(r)) + x0);
+                const std::uint8_t* src = rect.rgba8 + j * rect.rgba8_row_bytes;
+                if (copies_rows) {
+                    std::memcpy(dst, src + 4 * static_cast<std::size_t>(cols.source[0]), 4 * count);
+                    continue;
+                }
+                for (std::size_t k = 0; k < count; ++k)
+                    if (const int i = cols.source[k]; i >= 0)
+                        std::memcpy(dst + 4 * k, src + 4 * static_cast<std::size_t>(i), 4);
+            }
+        });
+        return 0;
+    }
     if (rect.colors && !rect.indices && stores_rgba8_unchanged(program)) {
         // What the chain would do, a row at a time: clamp, round (store_rgba8's rule), store.
         const auto n = static_cast<std::size_t>(y1 - y0);
@@ -170,6 +216,9 @@ std::uint64_t draw_pixel_rectangle(ThreadPool& pool, const FragmentOptions& opti
                                 static_cast<std::size_t>(j) * w + static_cast<std::size_t>(i);
                             if (!rect.coverage || rect.coverage[g]) q.mask |= 1u << l;
                             if (rect.colors) c = rect.colors[g];
+                            if (rect.rgba8)
+                                c = rgba8_color(rect, static_cast<std::size_t>(i),
+                                                static_cast<std::size_t>(j));
                             if (rect.indices) index = rect.indices[g];
                             if (rect.depths) z = rect.depths[g];
                         }

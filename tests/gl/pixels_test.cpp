@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace candela::test {
 namespace {
@@ -171,6 +172,42 @@ TEST_F(GlPixels, BitmapAtAnInvalidPositionDrawsNothingAndDoesNotMove) {
 
 // --- glDrawPixels
 // ---------------------------------------------------------------------------------
+
+TEST_F(GlPixels, DrawPixelsOfRgbaBytesHonoursTheUnpackModesOnEveryPath) {
+    // A 3x2 window of a 5-wide image, two rows and one pixel skipped, alignment 8 (rows padded
+    // from 20 to 24 bytes): read back as written, whether the rectangle is copied byte for byte
+    // (nothing enabled) or goes through the fragment chain (blending ONE, ZERO changes nothing).
+    std::vector<GLubyte> image(24 * 4);
+    for (std::size_t i = 0; i < image.size(); ++i) image[i] = static_cast<GLubyte>(7 * i + 3);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 5);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    for (const bool blend : {false, true}) {
+        SCOPED_TRACE(blend ? "through the chain" : "byte copy");
+        clear_to(0, 0, 0, 0);
+        if (blend) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ZERO);
+        }
+        glWindowPos2i(2, 1);
+        glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i) {
+                const std::size_t g = static_cast<std::size_t>((2 + j) * 24 + (1 + i) * 4);
+                EXPECT_EQ(read(2 + i, 1 + j),
+                          (Px{image[g], image[g + 1], image[g + 2], image[g + 3]}))
+                    << i << "," << j;
+            }
+        EXPECT_EQ(read(1, 1), (Px{0, 0, 0, 0}));
+        glDisable(GL_BLEND);
+    }
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+}
 
 TEST_F(GlPixels, DrawPixelsAppliesScaleAndBiasPerComponent) {
     clear_to(0, 0, 0, 0);

@@ -270,5 +270,71 @@ TEST(DrawPixels, TheRowPathDrawsWhatTheChainDraws) {
     }
 }
 
+TEST(DrawPixels, Rgba8BytesDrawWhatTheirFloatsDraw) {
+    // The same image as RGBA8 codes (rows padded) and as the floats unpacking gives (k / 255 in
+    // double, rounded), through the byte copy (a chain that only stores), the general chain
+    // (alpha test ALWAYS) and blending: identical buffers, and the copy equals the chain.
+    std::mt19937 rng(2112);
+    for (int trial = 0; trial < 150; ++trial) {
+        const int W = 1 + static_cast<int>(rng() % 40), H = 1 + static_cast<int>(rng() % 30);
+        const int w = 1 + static_cast<int>(rng() % 20), h = 1 + static_cast<int>(rng() % 12);
+        const int pitch = 4 * w + static_cast<int>(rng() % 3) * 4;
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(pitch * h));
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+        std::vector<Rgba> floats;
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+                const std::uint8_t* p = &bytes[static_cast<std::size_t>(j * pitch + 4 * i)];
+                floats.push_back(
+                    {static_cast<float>(p[0] / 255.0), static_cast<float>(p[1] / 255.0),
+                     static_cast<float>(p[2] / 255.0), static_cast<float>(p[3] / 255.0)});
+            }
+        PixelRectangle as_bytes;
+        as_bytes.width = w, as_bytes.height = h;
+        as_bytes.x = std::uniform_real_distribution<double>(-5.0, W)(rng);
+        as_bytes.y = std::uniform_real_distribution<double>(-5.0, H)(rng);
+        const float zooms[] = {1.0f, 1.0f, 2.0f, -1.0f, 0.5f, -2.5f};
+        as_bytes.zoom_x = zooms[rng() % 6], as_bytes.zoom_y = zooms[rng() % 6];
+        PixelRectangle as_floats = as_bytes;
+        as_bytes.rgba8 = bytes.data(), as_bytes.rgba8_row_bytes = pitch;
+        as_floats.colors = floats.data();
+        RenderState state;
+        if (trial % 4 == 1) {
+            state.scissor.enabled = true;
+            state.scissor.rect = {static_cast<int>(rng() % 8), static_cast<int>(rng() % 8),
+                                  static_cast<int>(rng() % 30), static_cast<int>(rng() % 20)};
+        }
+        if (trial % 3 == 1) {
+            state.fragment.alpha_test.enabled = true;
+            state.fragment.alpha_test.func = CompareFunc::Always;
+        }
+        if (trial % 3 == 2) {
+            state.fragment.blend.enabled = true;
+            state.fragment.blend.src_rgb = BlendFactor::SrcAlpha;
+            state.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
+        }
+        FramebufferConfig cfg;
+        cfg.width = W, cfg.height = H;
+        Framebuffer a(cfg), b(cfg), c(cfg);
+        for (Framebuffer* fb : {&a, &b, &c}) fb->clear_color({0.3f, 0.6f, 0.9f, 0.5f});
+        RendererOptions opt;
+        opt.threads = 1 + trial % 2;
+        Renderer renderer(opt);
+        renderer.draw_pixels(state, as_bytes, a);
+        renderer.draw_pixels(state, as_floats, b);
+        RenderState chained = state; // the bytes through the chain, whatever the state
+        chained.fragment.alpha_test.enabled = true;
+        chained.fragment.alpha_test.func = CompareFunc::Always;
+        renderer.draw_pixels(chained, as_bytes, c);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                ASSERT_EQ(a.pixel(x, y), b.pixel(x, y))
+                    << "trial " << trial << " at " << x << "," << y;
+                ASSERT_EQ(a.pixel(x, y), c.pixel(x, y))
+                    << "trial " << trial << " at " << x << "," << y;
+            }
+    }
+}
+
 } // namespace
 } // namespace candela
