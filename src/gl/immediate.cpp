@@ -36,12 +36,15 @@ void Immediate::begin(PrimitiveType mode) {
 void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     const std::size_t n = size();
     position_.push_back(p);
-    color_.add(n, c.color);
-    secondary_.add(n, c.secondary_color);
-    normal_.add(n, Vec4{c.normal.x, c.normal.y, c.normal.z, 0});
-    fog_.add(n, Vec4{c.fog_coord, 0, 0, 1});
-    index_.add(n, Vec4{c.index, 0, 0, 1});
-    for (std::size_t u = 0; u < tex_.size(); ++u) tex_[u].add(n, c.tex_coord[u]);
+    // Each attribute compared in place (add_given), the normal as its three floats, the fog
+    // coordinate and the index as one.
+    color_.add_given(n, &c.color, sizeof(Vec4));
+    secondary_.add_given(n, &c.secondary_color, sizeof(Vec4));
+    normal_.add_given(n, &c.normal, sizeof(Vec3));
+    fog_.add_given(n, &c.fog_coord, sizeof(float));
+    index_.add_given(n, &c.index, sizeof(float));
+    for (std::size_t u = 0; u < tex_.size(); ++u)
+        tex_[u].add_given(n, &c.tex_coord[u], sizeof(Vec4));
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
 }
 

@@ -23,7 +23,9 @@ struct CurrentAttributes;
 /// vertex that differs. Most programs change two or three of the thirteen per vertex.
 class ImmediateAttribute {
   public:
-    explicit ImmediateAttribute(int components = 4) : components_(components) {}
+    /// `fill`: the components a vertex does not give (add_given).
+    explicit ImmediateAttribute(int components = 4, Vec4 fill = {0, 0, 0, 1})
+        : components_(components), fill_(fill) {}
     void clear() {
         values_.clear();
         varies_ = false;
@@ -39,6 +41,20 @@ class ImmediateAttribute {
             values_.push_back(v);
         }
     }
+    /// add() of the value whose first `bytes` bytes are those at `given` and whose other
+    /// components are the fill, compared where it lies: building the Vec4 on the stack first
+    /// and reading it back costs a stalled load a vertex (store forwarding).
+    void add_given(std::size_t vertex, const void* given, std::size_t bytes) {
+        if (varies_) {
+            std::memcpy(&values_.emplace_back(fill_), given, bytes);
+        } else if (vertex == 0) {
+            first_ = fill_;
+            std::memcpy(&first_, given, bytes);
+        } else if (std::memcmp(given, &first_, bytes) != 0) { // -0 and NaN bits count
+            make_array(vertex);
+            std::memcpy(&values_.emplace_back(fill_), given, bytes);
+        }
+    }
     /// One value a vertex from now on, whatever the values: the `vertices` added so far as an
     /// array of the first value.
     void make_array(std::size_t vertices);
@@ -48,6 +64,7 @@ class ImmediateAttribute {
   private:
     int components_;
     bool varies_ = false;
+    Vec4 fill_;
     Vec4 first_;
     std::vector<Vec4> values_; // four floats a vertex, whatever components_
 };
@@ -78,7 +95,7 @@ class Immediate {
     bool active_ = false, color_given_ = false, secondary_given_ = false;
     PrimitiveType mode_ = PrimitiveType::Points;
     std::vector<Vec4> position_;
-    ImmediateAttribute color_{4}, secondary_{4}, normal_{4}, fog_{1}, index_{1};
+    ImmediateAttribute color_{4}, secondary_{4}, normal_{4, {0, 0, 0, 0}}, fog_{1}, index_{1};
     std::array<ImmediateAttribute, kMaxTextureUnits> tex_; // four components each
     std::vector<std::uint8_t> edge_flags_;
     // Per-vertex material: segments_[i].lighting is lighting_[i].get().

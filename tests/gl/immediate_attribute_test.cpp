@@ -55,5 +55,33 @@ TEST(ImmediateAttribute, ComparesBitsAndKeepsItsComponentCount) {
     EXPECT_EQ(nan.stream().constant.w, 1.0f);
 }
 
+TEST(ImmediateAttribute, GivenComponentsAreComparedInPlaceAndTheRestIsTheFill) {
+    // A normal: three floats given, w from the fill, as add() of the whole Vec4 would hold it.
+    ImmediateAttribute given(4, Vec4{0, 0, 0, 0}), whole(4);
+    const Vec3 normals[] = {{0, 0, 1}, {0, 0, 1}, {0.5f, -0.0f, 2}, {0.5f, -0.0f, 2}};
+    for (std::size_t v = 0; v < 2; ++v) {
+        given.add_given(v, &normals[v], sizeof(Vec3));
+        whole.add(v, Vec4{normals[v].x, normals[v].y, normals[v].z, 0});
+    }
+    EXPECT_EQ(given.stream().data, nullptr); // equal so far: one constant
+    EXPECT_EQ(given.stream().constant.z, 1.0f);
+    EXPECT_EQ(given.stream().constant.w, 0.0f);
+    for (std::size_t v = 2; v < 4; ++v) {
+        given.add_given(v, &normals[v], sizeof(Vec3));
+        whole.add(v, Vec4{normals[v].x, normals[v].y, normals[v].z, 0});
+    }
+    ASSERT_NE(given.stream().data, nullptr);
+    ASSERT_NE(whole.stream().data, nullptr);
+    EXPECT_EQ(std::memcmp(given.stream().data, whole.stream().data, 4 * 4 * sizeof(float)), 0);
+    // One given float (a fog coordinate): the fill supplies (0, 0, 1) after it.
+    ImmediateAttribute fog(1);
+    const float c[] = {3.0f, 4.0f};
+    fog.add_given(0, &c[0], sizeof(float));
+    fog.add_given(1, &c[1], sizeof(float));
+    ASSERT_NE(fog.stream().data, nullptr);
+    EXPECT_EQ(fog.stream().data[4], 4.0f);
+    EXPECT_EQ(fog.stream().data[7], 1.0f);
+}
+
 } // namespace
 } // namespace candela::gl
