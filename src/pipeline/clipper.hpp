@@ -6,8 +6,10 @@
 // are kept separately by the caller (flat shading happens before clipping in GL's order).
 
 #include "layout.hpp"
+#include "vertex_buffer.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace candela::pipeline {
@@ -40,6 +42,14 @@ inline float plane_distance(const float* v, int p, const VertexLayout& L) {
 /// Bit p set when the vertex is outside plane p (NaN counts as outside).
 unsigned outcode(const float* v, const VertexLayout& L);
 
+/// The clip code bit of a vertex with a slot that is not finite (NaN or infinite).
+inline constexpr std::uint32_t kNonFiniteCode = 1u << 31;
+
+/// Vertex i's clip code for i in [begin, begin + n): outcode(v) | (kNonFiniteCode unless
+/// finite_vertex(v, L.count)), from the buffer's slots, into vb.codes(). Once a vertex in the
+/// vertex stage, so primitives sharing it (strips, fans, indexed draws) do not recompute it.
+void store_clip_codes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, std::size_t n);
+
 /// True when every slot the primitive uses is finite (NaN or infinite input: the primitive is
 /// discarded, a documented choice; GL leaves the result unspecified).
 bool finite_vertex(const float* v, int slots);
@@ -59,6 +69,10 @@ bool clip_polygon(ClipPolygon& poly, unsigned planes, const VertexLayout& L, Cli
 /// of `edges` for the edge starting at vertex i), then clips it. False when nothing remains: a
 /// non-finite vertex, all three outside one plane, or clipped away.
 bool clip_triangle(ClipPolygon& poly, unsigned edges, const VertexLayout& L, ClipPolygon& scratch);
+/// The same for a triangle whose vertices' clip codes are known, finite (no kNonFiniteCode)
+/// and not all outside one plane: `any` is their union. Clips only when `any` is not zero.
+bool clip_coded_triangle(ClipPolygon& poly, unsigned edges, unsigned any, const VertexLayout& L,
+                         ClipPolygon& scratch);
 
 /// Clips the segment a-b; false when nothing remains.
 bool clip_line(ClipVertex& a, ClipVertex& b, unsigned planes, const VertexLayout& L);

@@ -118,19 +118,18 @@ void PrimitiveStage::emit_triangle(const WindowVertex& a, const WindowVertex& b,
 }
 
 void PrimitiveStage::point(std::uint32_t v) {
+    if (vb_.codes()[v] != 0) return; // outside, or not finite
     gather(v, va_);
-    if (!finite_vertex(va_.data(), vl_.count) || outcode(va_.data(), vl_) != 0) return;
     WindowVertex w;
     if (!to_window(va_.data(), vp_, w)) return;
     emit_point(w, 0, true, va_.data());
 }
 
 void PrimitiveStage::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking) {
+    const unsigned oa = vb_.codes()[a], ob = vb_.codes()[b];
+    if (((oa | ob) & kNonFiniteCode) || (oa & ob)) return;
     gather(a, va_);
     gather(b, vb2_);
-    if (!finite_vertex(va_.data(), vl_.count) || !finite_vertex(vb2_.data(), vl_.count)) return;
-    const unsigned oa = outcode(va_.data(), vl_), ob = outcode(vb2_.data(), vl_);
-    if (oa & ob) return;
     gather(provoking, vp2_); // before clipping: flat colours come from the original vertex
     if ((oa | ob) && !clip_line(va_, vb2_, oa | ob, vl_)) return;
     WindowVertex wa, wb;
@@ -140,10 +139,15 @@ void PrimitiveStage::line(std::uint32_t a, std::uint32_t b, std::uint32_t provok
 
 void PrimitiveStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
                               std::uint32_t provoking, unsigned edges) {
+    // The vertex stage's clip codes: non-finite vertices and triangles outside one plane are
+    // dropped before anything is gathered.
+    const std::uint32_t* codes = vb_.codes();
+    const std::uint32_t ca = codes[a], cb = codes[b], cc = codes[c];
+    if (((ca | cb | cc) & kNonFiniteCode) || (ca & cb & cc)) return;
     gather(a, poly_.v[0]);
     gather(b, poly_.v[1]);
     gather(c, poly_.v[2]);
-    if (!clip_triangle(poly_, edges, vl_, scratch_)) return;
+    if (!clip_coded_triangle(poly_, edges, ca | cb | cc, vl_, scratch_)) return;
     gather(provoking, vp2_); // flat colours come from the original vertex
     const int n = poly_.count;
     for (int i = 0; i < n; ++i)

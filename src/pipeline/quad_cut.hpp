@@ -23,27 +23,19 @@ inline bool colours_vary_per_vertex(const RenderState& s, const VertexStream& v)
 }
 
 /// Whether a vertex of the (transformed) buffer is outside a frustum or enabled user plane.
-inline bool any_vertex_clipped(const VertexBuffer& vb, const VertexLayout& L) {
-    ClipVertex v{}; // only what outcode() reads: the position and the user clip distances
-    for (std::size_t i = 0; i < vb.count(); ++i) {
-        for (int s = 0; s < 4; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
-        for (int p = 0; p < L.user_planes; ++p) {
-            const int s = L.clip_dist + p;
-            v[static_cast<std::size_t>(s)] = vb.get(s, i);
-        }
-        if (outcode(v.data(), L) != 0) return true;
-    }
+inline bool any_vertex_clipped(const VertexBuffer& vb) {
+    for (std::size_t i = 0; i < vb.count(); ++i)
+        if (vb.codes()[i] & ~kNonFiniteCode) return true;
     return false;
 }
 
-inline QuadCut quad_cut(const RenderState& s, const VertexStream& v, const VertexBuffer& vb,
-                        const VertexLayout& L) {
+inline QuadCut quad_cut(const RenderState& s, const VertexStream& v, const VertexBuffer& vb) {
     const RasterState& r = s.raster;
     const bool pipeline = !v.indices.empty() || v.quads_cut_as_indexed ||
                           r.front_mode != PolygonMode::Fill || r.back_mode != PolygonMode::Fill ||
                           s.raster_ops.polygon_stipple.enabled ||
                           (r.shade_model == ShadeModel::Flat && colours_vary_per_vertex(s, v)) ||
-                          any_vertex_clipped(vb, L);
+                          any_vertex_clipped(vb);
     return pipeline ? QuadCut::AlongV1V3 : QuadCut::AlongV0V2UnderLast;
 }
 

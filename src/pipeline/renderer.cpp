@@ -295,7 +295,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.edge_flag = stream.edge_flag;
     ain.provoking = state.raster.provoking_vertex;
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
-    if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb, layouts.vertex);
+    if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb);
     assemble(ain, stage);
     flush();
 }

@@ -1,5 +1,7 @@
 #include "vertex_stage.hpp"
 
+#include "clipper.hpp"
+
 #include "candela/palette.hpp"
 #include "texgen.hpp"
 #include "vertex_lighting.hpp"
@@ -221,6 +223,7 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
             for (std::size_t i = 0; i < n; ++i)
                 d[i] = p.x * eye.x[i] + p.y * eye.y[i] + p.z * eye.z[i] + p.w * eye.w[i];
         }
+        store_clip_codes(out, L, b, n);
     }
 }
 

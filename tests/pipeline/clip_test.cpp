@@ -1,6 +1,7 @@
 // Clipping: user planes, the near plane with a vertex behind the eye, attributes across the clip
 // boundary, and hostile coordinates (NaN, infinities, huge values, w <= 0) that must never crash,
 // hang or write outside the framebuffer.
+#include "pipeline/clipper.hpp"
 #include "pipeline_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -171,6 +172,39 @@ TEST(Clip, ZeroAndNegativeWDrawNothingWithoutDividingByZero) {
     r.draw(s, PrimitiveType::Points, m.stream(), fb);
     r.draw(s, PrimitiveType::LineLoop, m.stream(), fb);
     EXPECT_EQ(count_not(fb, kBlack), 0);
+}
+
+TEST(Clip, StoredClipCodesAreTheOutcodeAndTheFiniteCheckOfEachVertex) {
+    // store_clip_codes (once a vertex, in the vertex stage) against outcode and finite_vertex
+    // on the gathered vertex, with user planes and hostile values in every slot.
+    pipeline::VertexLayout L;
+    L.count = 12;
+    L.clip_dist = 9;
+    L.user_planes = 3;
+    const std::size_t n = 517;
+    pipeline::VertexBuffer vb;
+    vb.reset(n, L.count);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+    const float specials[] = {
+        std::numeric_limits<float>::quiet_NaN(), INFINITY, -INFINITY, -0.0f, 0.0f, 1e38f};
+    for (int s = 0; s < L.count; ++s)
+        for (std::size_t i = 0; i < n; ++i)
+            vb.slot(s)[i] = rng() % 40 == 0 ? specials[rng() % 6] : u(rng);
+    pipeline::store_clip_codes(vb, L, 0, 300);
+    pipeline::store_clip_codes(vb, L, 300, n - 300);
+    int outside = 0, nonfinite = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        pipeline::ClipVertex v{};
+        for (int s = 0; s < L.count; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
+        std::uint32_t want = pipeline::outcode(v.data(), L);
+        if (!pipeline::finite_vertex(v.data(), L.count)) want |= pipeline::kNonFiniteCode;
+        ASSERT_EQ(vb.codes()[i], want) << "vertex " << i;
+        outside += (want & ~pipeline::kNonFiniteCode) != 0;
+        nonfinite += (want & pipeline::kNonFiniteCode) != 0;
+    }
+    EXPECT_GT(outside, 100);
+    EXPECT_GT(nonfinite, 50);
 }
 
 } // namespace
