@@ -77,10 +77,13 @@ Layouts make_layouts(const RenderState& state, const StateKey& key) {
                 if (key.color_sum)
                     r.secondary = b.add(4, v.secondary[0], v.secondary[1], want_flat);
             }
-            r.index = b.add(1, v.index[0], v.index[1], want_flat);
+            // Only what a stage reads is interpolated: the index in colour-index mode, the fog
+            // coordinate with fog on (every attribute costs a plane a triangle and a step a
+            // fragment).
+            if (key.index_mode) r.index = b.add(1, v.index[0], v.index[1], want_flat);
         }
         if (!want_flat) {
-            r.fog = b.add(1, v.fog, v.fog, false);
+            if (state.fragment.fog.enabled) r.fog = b.add(1, v.fog, v.fog, false);
             for (std::size_t u = 0; u < kMaxTextureUnits; ++u)
                 if (v.tex[u] >= 0) r.tex[u] = b.add(4, v.tex[u], v.tex[u], false);
         }
