@@ -5,4 +5,5 @@ candela_add_test(test_texture LABEL texture
           depth_texture_test.cpp # ARB_depth_texture, ARB_shadow
           texture_3d_test.cpp # 3D textures
           texture_border_test.cpp # texture borders
-          lod_math_test.cpp) # the LOD arithmetic every path shares
+          lod_math_test.cpp # the LOD arithmetic every path shares
+          mipmap_kernel_test.cpp) # the 8-bit SIMD mipmap box

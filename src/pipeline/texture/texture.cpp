@@ -3,6 +3,8 @@
 
 #include "candela/texture.hpp"
 
+#include "pipeline/texture/mipmap_kernel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -297,14 +299,40 @@ Rgba box_2x2(const TextureImage& src, int i, int j) {
             (a.b + b.b + c.b + d.b) * 0.25f, (a.a + b.a + c.a + d.a) * 0.25f};
 }
 
-TextureImage half_size_2d(const TextureImage& src) {
-    const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
-    std::vector<Rgba> out;
-    out.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+// Whether the 8-bit SIMD box (mipmap_kernel.hpp) computes row j's texels [x0, x1) of the level
+// below src: 8-bit texels, no border, every box two texels wide.
+bool boxes_in_simd(const TextureImage& src) {
+    return src.format().precision == TexelPrecision::Bits8 && src.border() == 0 &&
+           src.depth() == 1 && src.width() >= 2;
+}
+
+// Texels [x0, x1) of row j of the level below a 2D (or 1D) image, stored at `out`.
+void box_row(const TextureImage& src, int j, int x0, int x1, Rgba* out) {
+    if (boxes_in_simd(src)) {
+        const int j0 = std::min(2 * j, src.height() - 1),
+                  j1 = std::min(2 * j + 1, src.height() - 1);
+        mipmap_kernel::box_row_unorm8(&src.texel_unchecked(2 * x0, j0),
+                                      &src.texel_unchecked(2 * x0, j1), out,
+                                      static_cast<std::size_t>(x1 - x0));
+        return;
+    }
     // The expanded texels re-enter the conversion: Table 3.15 picks L = R, I = R, A = A again.
     const TexelConvertFn convert = texel_convert_function(src.format());
+    for (int i = x0; i < x1; ++i) out[i - x0] = convert(box_2x2(src, i, j));
+}
+
+// The whole level below a 2D (or 1D) image into `out` (w * h texels, row-major).
+void box_level_2d(const TextureImage& src, std::span<Rgba> out) {
+    const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
     for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) out.push_back(convert(box_2x2(src, i, j)));
+        box_row(src, j, 0, w,
+                out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(w));
+}
+
+TextureImage half_size_2d(const TextureImage& src) {
+    const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
+    std::vector<Rgba> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    box_level_2d(src, out);
     return TextureImage::from_stored(0, w, h, 1, src.format(), std::move(out));
 }
 
@@ -404,7 +432,16 @@ void Texture::derive_levels(CubeFace face) {
                      : target_ == TextureTarget::Texture3D ? 3
                                                            : 2;
     for (int k = b + 1; k <= p; ++k) {
-        lv[static_cast<std::size_t>(k)] = half_size(lv[static_cast<std::size_t>(k - 1)], dims);
+        const TextureImage& src = lv[static_cast<std::size_t>(k - 1)];
+        TextureImage& dst = lv[static_cast<std::size_t>(k)];
+        const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
+        // A level of the same shape again (the same image loaded each frame) is written where it
+        // lies: no allocation, no fresh pages to fault in.
+        if (src.border() == 0 && src.depth() == 1 && dst.width() == w && dst.height() == h &&
+            dst.depth() == 1 && dst.border() == 0 && dst.format() == src.format())
+            box_level_2d(src, dst.stored_texels());
+        else
+            dst = half_size(src, dims);
         generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(k)] = true;
     }
 }
@@ -434,11 +471,9 @@ void Texture::generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1) {
         // Texel i of this level reads texels 2i and 2i + 1 of the one above (clamped).
         x0 = std::min(x0 / 2, w - 1), x1 = std::min((x1 - 1) / 2, w - 1) + 1;
         y0 = std::min(y0 / 2, h - 1), y1 = std::min((y1 - 1) / 2, h - 1) + 1;
-        const TexelConvertFn convert = texel_convert_function(src.format());
         row.resize(static_cast<std::size_t>(x1 - x0));
         for (int j = y0; j < y1; ++j) {
-            for (int i = x0; i < x1; ++i)
-                row[static_cast<std::size_t>(i - x0)] = convert(box_2x2(src, i, j));
+            box_row(src, j, x0, x1, row.data());
             dst.replace_stored(x0, j, 0, x1 - x0, 1, 1, row);
         }
     }

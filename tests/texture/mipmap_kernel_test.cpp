@@ -1,0 +1,99 @@
+// GENERATE_MIPMAP's 8-bit SIMD box (pipeline/texture/mipmap_kernel) against the scalar
+// reference, the 2x2 mean then the format's own conversion (texel_convert_function), for every
+// base format of 8-bit precision, rows of every length up to a few vectors and sums that land
+// on the halfway codes, on every compiled Highway target; and whole chains generated in place
+// (the same image loaded again) against chains generated afresh.
+
+#include "candela/texture.hpp"
+#include "pipeline/texture/mipmap_kernel.hpp"
+
+#include "every_simd_target.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace candela {
+namespace {
+
+constexpr BaseFormat kBases[] = {
+    BaseFormat::Alpha,     BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
+    BaseFormat::Intensity, BaseFormat::Rgb,       BaseFormat::Rgba};
+
+// Stored texels of the format: random colours through its conversion, some channels at the
+// codes whose means are halfway between two codes.
+std::vector<Rgba> random_texels(std::mt19937& rng, TextureFormat f, std::size_t n) {
+    std::vector<Rgba> out(n);
+    std::uniform_int_distribution<int> code(0, 255);
+    for (Rgba& t : out) {
+        auto c = [&] {
+            return static_cast<float>(rng() % 4 == 0 ? 127 + rng() % 2 : code(rng)) / 255.0f;
+        };
+        t = convert_to_texel(f, Rgba{c(), c(), c(), c()});
+    }
+    return out;
+}
+
+TEST(MipmapKernel, BoxRowsMatchTheScalarMeanAndConversionOnEveryTarget) {
+    const auto tried = test::on_every_simd_target([] {
+        std::mt19937 rng(808);
+        for (const BaseFormat base : kBases) {
+            const TextureFormat f{base, TexelPrecision::Bits8};
+            const TexelConvertFn convert = texel_convert_function(f);
+            for (std::size_t count = 1; count <= 70; ++count) {
+                const auto row0 = random_texels(rng, f, 2 * count);
+                const auto row1 = random_texels(rng, f, 2 * count);
+                std::vector<Rgba> got(count);
+                mipmap_kernel::box_row_unorm8(row0.data(), row1.data(), got.data(), count);
+                for (std::size_t i = 0; i < count; ++i) {
+                    const Rgba a = row0[2 * i], b = row0[2 * i + 1], c = row1[2 * i],
+                               d = row1[2 * i + 1];
+                    const Rgba want =
+                        convert({(a.r + b.r + c.r + d.r) * 0.25f, (a.g + b.g + c.g + d.g) * 0.25f,
+                                 (a.b + b.b + c.b + d.b) * 0.25f, (a.a + b.a + c.a + d.a) * 0.25f});
+                    ASSERT_EQ(std::memcmp(&got[i], &want, sizeof(Rgba)), 0)
+                        << "seed base " << static_cast<int>(base) << " count " << count << " texel "
+                        << i;
+                }
+            }
+        }
+    });
+    RecordProperty("targets", test::target_names(tried));
+}
+
+TEST(MipmapKernel, AChainGeneratedInPlaceEqualsOneGeneratedAfresh) {
+    std::mt19937 rng(99);
+    for (const BaseFormat base : kBases) {
+        const TextureFormat f{base, TexelPrecision::Bits8};
+        for (const auto& [w, h] :
+             {std::pair{37, 21}, std::pair{64, 1}, std::pair{1, 16}, std::pair{32, 32}}) {
+            Texture again(TextureTarget::Texture2D), fresh(TextureTarget::Texture2D);
+            // `again` first holds a chain of another image, then this one loaded over it.
+            again.set_image(
+                0, TextureImage(w, h, f, random_texels(rng, f, static_cast<std::size_t>(w * h))));
+            again.generate_mipmaps();
+            const auto texels = random_texels(rng, f, static_cast<std::size_t>(w * h));
+            again.set_image(0, TextureImage(w, h, f, texels));
+            again.generate_mipmaps();
+            fresh.set_image(0, TextureImage(w, h, f, texels));
+            fresh.generate_mipmaps();
+            for (int level = 1; level <= fresh.max_level_used(); ++level) {
+                const TextureImage& x = again.image(level);
+                const TextureImage& y = fresh.image(level);
+                ASSERT_EQ(x.width(), y.width());
+                ASSERT_EQ(x.height(), y.height());
+                for (int j = 0; j < y.height(); ++j)
+                    for (int i = 0; i < y.width(); ++i)
+                        ASSERT_EQ(std::memcmp(&x.texel_unchecked(i, j), &y.texel_unchecked(i, j),
+                                              sizeof(Rgba)),
+                                  0)
+                            << "level " << level << " at " << i << "," << j;
+            }
+        }
+    }
+}
+
+} // namespace
+} // namespace candela
