@@ -10,6 +10,7 @@
 
 #include "candela/render_state.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -39,7 +40,41 @@ struct AssemblyInput {
     ProvokingVertex provoking = ProvokingVertex::Last;
     bool quads_follow = false;
     QuadCut quad_cut = QuadCut::AlongV1V3;
+    /// Primitives [first_primitive, primitive_end) only, for the types splittable_assembly
+    /// accepts (numbered as primitive_count counts them); the others are always assembled whole.
+    std::size_t first_primitive = 0;
+    std::size_t primitive_end = static_cast<std::size_t>(-1);
 };
+
+/// Whether `type`'s primitives are independent of one another once assembled, so that ranges of
+/// them can be set up apart (in parallel) and binned in order: not line strips and loops (their
+/// stipple runs through every segment) nor polygons (one primitive).
+constexpr bool splittable_assembly(PrimitiveType type) {
+    return type != PrimitiveType::LineStrip && type != PrimitiveType::LineLoop &&
+           type != PrimitiveType::Polygon;
+}
+
+/// The primitives of `vertices` vertices of `type` as assembly numbers them: points, segments,
+/// triangles (strips and fans), quads (GL_QUADS and quad strips); 1 for the others.
+constexpr std::size_t primitive_count(PrimitiveType type, std::size_t vertices) {
+    switch (type) {
+    case PrimitiveType::Points:
+        return vertices;
+    case PrimitiveType::Lines:
+        return vertices / 2;
+    case PrimitiveType::Triangles:
+        return vertices / 3;
+    case PrimitiveType::TriangleStrip:
+    case PrimitiveType::TriangleFan:
+        return vertices >= 3 ? vertices - 2 : 0;
+    case PrimitiveType::Quads:
+        return vertices / 4;
+    case PrimitiveType::QuadStrip:
+        return vertices >= 4 ? (vertices - 2) / 2 : 0;
+    default:
+        return 1;
+    }
+}
 
 /// Sink: point(v), line(a, b, provoking), triangle(a, b, c, provoking, edge_bits).
 template <class Sink>
@@ -52,16 +87,19 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         return in.edge_flags ? (in.edge_flags[v] ? 1u : 0u) : (in.edge_flag ? 1u : 0u);
     };
     const bool first = in.provoking == ProvokingVertex::First;
+    // The primitive range of a splittable type, [k0, k1).
+    const std::size_t k0 = in.first_primitive;
+    const std::size_t k1 = std::min(in.primitive_end, primitive_count(in.type, n));
     // Line stipple: a sink that counts fragments along lines is told where a run restarts.
     auto restart = [&] {
         if constexpr (requires { sink.begin_line_run(); }) sink.begin_line_run();
     };
     switch (in.type) {
     case PrimitiveType::Points:
-        for (std::size_t i = 0; i < n; ++i) sink.point(V(i));
+        for (std::size_t i = k0; i < k1; ++i) sink.point(V(i));
         break;
     case PrimitiveType::Lines:
-        for (std::size_t i = 0; i + 1 < n; i += 2) {
+        for (std::size_t i = 2 * k0; i < 2 * k1; i += 2) {
             restart();
             sink.line(V(i), V(i + 1), first ? V(i) : V(i + 1));
         }
@@ -77,13 +115,13 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         sink.line(V(n - 1), V(0), first ? V(n - 1) : V(0));
         break;
     case PrimitiveType::Triangles:
-        for (std::size_t i = 0; i + 2 < n; i += 3) {
+        for (std::size_t i = 3 * k0; i < 3 * k1; i += 3) {
             const std::uint32_t a = V(i), b = V(i + 1), c = V(i + 2);
             sink.triangle(a, b, c, first ? a : c, F(a) | F(b) << 1 | F(c) << 2);
         }
         break;
     case PrimitiveType::TriangleStrip:
-        for (std::size_t i = 0; i + 2 < n; ++i) {
+        for (std::size_t i = k0; i < k1; ++i) {
             const std::uint32_t p = first ? V(i) : V(i + 2);
             if (i % 2 == 0)
                 sink.triangle(V(i), V(i + 1), V(i + 2), p, 7u);
@@ -92,11 +130,11 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         }
         break;
     case PrimitiveType::TriangleFan:
-        for (std::size_t i = 0; i + 2 < n; ++i)
+        for (std::size_t i = k0; i < k1; ++i)
             sink.triangle(V(0), V(i + 1), V(i + 2), first ? V(i + 1) : V(i + 2), 7u);
         break;
     case PrimitiveType::Quads:
-        for (std::size_t i = 0; i + 3 < n; i += 4) {
+        for (std::size_t i = 4 * k0; i < 4 * k1; i += 4) {
             const std::uint32_t q0 = V(i), q1 = V(i + 1), q2 = V(i + 2), q3 = V(i + 3);
             const std::uint32_t p = first && in.quads_follow ? q0 : q3;
             if (in.quad_cut == QuadCut::AlongV0V2UnderLast && !first) {
@@ -109,7 +147,7 @@ void assemble(const AssemblyInput& in, Sink& sink) {
         }
         break;
     case PrimitiveType::QuadStrip:
-        for (std::size_t i = 0; i + 3 < n; i += 2) {
+        for (std::size_t i = 2 * k0; i < 2 * k1; i += 2) {
             // Polygon order of quad i: 2i, 2i+1, 2i+3, 2i+2.
             const std::uint32_t q0 = V(i), q1 = V(i + 1), q2 = V(i + 3), q3 = V(i + 2);
             const std::uint32_t p = first && in.quads_follow ? q0 : q2;

@@ -16,7 +16,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace candela {
 
@@ -40,6 +43,11 @@ struct Renderer::Impl {
     VertexBuffer vertices;
     PrimitiveBatch batch;
     TileBins bins;
+    // Large draws set up in parallel (draw_split): per part of a round, its batch and bins.
+    std::vector<PrimitiveBatch> part_batches;
+    std::vector<TileBins> part_bins;
+    // Their stages, made for each such draw in storage kept from draw to draw (no allocation).
+    std::vector<std::optional<PrimitiveStage>> part_stages;
     std::function<void(int, int)> on_tile_row; // RendererOptions::on_tile_row
     // ARB_occlusion_query: the running count, and one slot per tile for the draw being drawn.
     std::uint64_t samples_passed = 0;
@@ -69,6 +77,9 @@ std::uint64_t Renderer::samples_passed() const {
 }
 
 namespace {
+
+// Draws of fewer primitives are set up on the calling thread alone.
+constexpr std::size_t kParallelSetupMinimum = 1024;
 
 void check_attribute(const AttributeArray& a, const char* name) {
     if (!a.data) return;
@@ -209,19 +220,33 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     batch.clear();
     bins.reset(target.width(), target.height());
     std::vector<std::uint64_t>& tile_samples = impl_->tile_samples;
-    auto flush = [&] {
-        if (batch.size() == 0) return;
+    // Rasterizes the binned parts, every tile walking part 0's primitives, then part 1's, ...:
+    // the parts hold consecutive ranges of the draw, so each tile sees submission order.
+    auto flush_parts = [&](std::span<PrimitiveBatch> batches, std::span<TileBins> part_bins) {
+        std::size_t primitives = 0;
+        std::uint64_t box_area = 0;
+        for (std::size_t k = 0; k < batches.size(); ++k) {
+            primitives += batches[k].size();
+            box_area += part_bins[k].box_area();
+        }
+        if (primitives == 0) return;
+        const TileBins& layout = part_bins[0]; // every part's bins cover the same tiles
         // With on_tile_row (progress): one row of tiles per run, reported after each.
         const std::size_t per_run =
-            impl_->on_tile_row ? static_cast<std::size_t>(bins.tiles_x()) : bins.tile_count();
-        tile_samples.assign(bins.tile_count(), 0);
+            impl_->on_tile_row ? static_cast<std::size_t>(layout.tiles_x()) : layout.tile_count();
+        tile_samples.assign(layout.tile_count(), 0);
         std::vector<std::size_t>& busy = impl_->busy_tiles;
-        for (std::size_t first = 0; first < bins.tile_count(); first += per_run) {
+        const auto has_work = [&](std::size_t t) {
+            for (const TileBins& b : part_bins)
+                if (!b.bin(t).empty()) return true;
+            return false;
+        };
+        for (std::size_t first = 0; first < layout.tile_count(); first += per_run) {
             // Only tiles with work are handed out: a draw that touches one tile (most small
             // draws) runs on the calling thread without waking the others.
             busy.clear();
-            for (std::size_t t = first; t < std::min(first + per_run, bins.tile_count()); ++t)
-                if (!bins.bin(t).empty() && !clip_rect(bins.rect(t), ctx.bounds).empty())
+            for (std::size_t t = first; t < std::min(first + per_run, layout.tile_count()); ++t)
+                if (has_work(t) && !clip_rect(layout.rect(t), ctx.bounds).empty())
                     busy.push_back(t);
             // Tiles keep their worker from draw to draw (vertical strips of the screen), so a
             // tile's pixels stay in one core's caches; a worker done with its strip takes
@@ -233,7 +258,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             std::vector<std::size_t>& parts = impl_->tile_parts;
             owned.clear();
             parts.assign(static_cast<std::size_t>(workers) + 1, 0);
-            const int tiles_x = bins.tiles_x();
+            const int tiles_x = layout.tiles_x();
             for (int w = 0; w < workers; ++w) {
                 const std::size_t first_owned = owned.size();
                 for (const std::size_t t : busy)
@@ -249,21 +274,23 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             busy.swap(owned);
             const auto draw_tile = [&](std::size_t run_index, int) {
                 const std::size_t tile = busy[run_index];
-                const auto& bin = bins.bin(tile);
-                const pipeline::PixelRect rect = clip_rect(bins.rect(tile), ctx.bounds);
+                const pipeline::PixelRect rect = clip_rect(layout.rect(tile), ctx.bounds);
                 FragmentQuad q;
-                for (const std::uint32_t e : bin) {
-                    const std::size_t i = e & 0x3FFFFFFFu;
-                    switch (static_cast<PrimitiveKind>(e >> 30)) {
-                    case PrimitiveKind::Triangle:
-                        routines.triangle(batch.triangles[i], rect, ctx, q);
-                        break;
-                    case PrimitiveKind::Line:
-                        routines.line(batch.lines[i], rect, ctx, q);
-                        break;
-                    case PrimitiveKind::Point:
-                        routines.point(batch.points[i], rect, ctx, q);
-                        break;
+                for (std::size_t k = 0; k < batches.size(); ++k) {
+                    const PrimitiveBatch& part = batches[k];
+                    for (const std::uint32_t e : part_bins[k].bin(tile)) {
+                        const std::size_t i = e & 0x3FFFFFFFu;
+                        switch (static_cast<PrimitiveKind>(e >> 30)) {
+                        case PrimitiveKind::Triangle:
+                            routines.triangle(part.triangles[i], rect, ctx, q);
+                            break;
+                        case PrimitiveKind::Line:
+                            routines.line(part.lines[i], rect, ctx, q);
+                            break;
+                        case PrimitiveKind::Point:
+                            routines.point(part.points[i], rect, ctx, q);
+                            break;
+                        }
                     }
                 }
                 tile_samples[tile] = q.samples_passed;
@@ -271,17 +298,20 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             // Work too small to share (a few thousand pixels at most) stays on this thread:
             // waking the others would cost more than it saves.
             constexpr std::uint64_t kMinSharedArea = 4096;
-            if (bins.box_area() < kMinSharedArea)
+            if (box_area < kMinSharedArea)
                 for (std::size_t i = 0; i < busy.size(); ++i) draw_tile(i, 0);
             else
                 impl_->pool.run_owned(parts, draw_tile);
             if (impl_->on_tile_row)
-                impl_->on_tile_row(static_cast<int>(first / per_run) + 1, bins.tiles_y());
+                impl_->on_tile_row(static_cast<int>(first / per_run) + 1, layout.tiles_y());
         }
         for (const std::uint64_t n : tile_samples) impl_->samples_passed += n; // per tile, summed
-        batch.clear();
-        bins.clear();
+        for (std::size_t k = 0; k < batches.size(); ++k) {
+            batches[k].clear();
+            part_bins[k].clear();
+        }
     };
+    auto flush = [&] { flush_parts({&batch, 1}, {&bins, 1}); };
     if (ctx.bounds.empty()) return;
 
     PrimitiveStage stage(state, vb, layouts, ctx,
@@ -296,8 +326,41 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.provoking = state.raster.provoking_vertex;
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
     if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb);
-    assemble(ain, stage);
-    flush();
+    const std::size_t primitives = primitive_count(type, ain.count);
+    const int parts = impl_->pool.size();
+    if (parts == 1 || !splittable_assembly(type) || primitives < kParallelSetupMinimum) {
+        assemble(ain, stage);
+        flush();
+        return;
+    }
+    // A large draw: rounds of primitives, each set up in `parts` consecutive ranges at once
+    // (one stage, batch and bins a range), then rasterized with every tile taking the ranges in
+    // order. A range's batch is not flushed while it fills: the round bounds it.
+    impl_->part_batches.resize(static_cast<std::size_t>(parts));
+    impl_->part_bins.resize(static_cast<std::size_t>(parts));
+    impl_->part_stages.resize(static_cast<std::size_t>(parts));
+    std::vector<std::optional<PrimitiveStage>>& stages = impl_->part_stages;
+    const auto no_flush = [] {};
+    for (int k = 0; k < parts; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        impl_->part_batches[i].clear();
+        impl_->part_bins[i].reset(target.width(), target.height());
+        stages[i].emplace(state, vb, layouts, ctx,
+                          viewport_transform(state, target.width(), target.height()),
+                          impl_->part_batches[i], impl_->part_bins[i], no_flush);
+    }
+    const std::size_t round = PrimitiveStage::kBatchLimit * static_cast<std::size_t>(parts);
+    for (std::size_t p0 = 0; p0 < primitives; p0 += round) {
+        const std::size_t p1 = std::min(primitives, p0 + round);
+        impl_->pool.run(static_cast<std::size_t>(parts), [&](std::size_t k, int) {
+            AssemblyInput range = ain;
+            range.first_primitive = p0 + (p1 - p0) * k / static_cast<std::size_t>(parts);
+            range.primitive_end = p0 + (p1 - p0) * (k + 1) / static_cast<std::size_t>(parts);
+            assemble(range, *stages[k]);
+        });
+        flush_parts(impl_->part_batches, impl_->part_bins);
+    }
+    for (auto& stage_k : stages) stage_k.reset(); // they refer to this draw's state
 }
 
 // Pixel rectangles (pixel_rect.cpp) on this renderer's workers.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 namespace candela::pipeline {
@@ -117,6 +118,43 @@ TEST(Assembly, ProvokingVertexMatchesSpecTableForEveryTypeAndConvention) {
                         << follow << " primitive " << i;
                 }
             }
+}
+
+TEST(Assembly, RangesOfSplittableTypesAssembleToTheWhole) {
+    // The parallel set-up's ranges: primitive_count agrees with the spec's count, and the
+    // ranges [0, a), [a, b), [b, end) assembled one after another give the whole draw, primitive
+    // for primitive (vertices, provoking vertex, edge bits), for every cut and vertex count.
+    const PrimitiveType types[] = {PrimitiveType::Points,      PrimitiveType::Lines,
+                                   PrimitiveType::Triangles,   PrimitiveType::TriangleStrip,
+                                   PrimitiveType::TriangleFan, PrimitiveType::Quads,
+                                   PrimitiveType::QuadStrip};
+    for (PrimitiveType t : types)
+        for (std::uint32_t n = 0; n <= 14; ++n) {
+            ASSERT_TRUE(splittable_assembly(t));
+            const std::size_t count = primitive_count(t, n);
+            ASSERT_EQ(count, spec_count(t, n)) << static_cast<int>(t) << " n " << n;
+            const Recorder whole = run(t, n, ProvokingVertex::Last);
+            for (std::size_t a = 0; a <= count; ++a)
+                for (std::size_t b = a; b <= count; ++b) {
+                    Recorder parts;
+                    for (const auto& [p0, p1] :
+                         {std::pair{std::size_t{0}, a}, std::pair{a, b}, std::pair{b, count + 5}}) {
+                        AssemblyInput in{t, n, nullptr, nullptr, true, ProvokingVertex::Last};
+                        in.first_primitive = p0;
+                        in.primitive_end = p1;
+                        assemble(in, parts);
+                    }
+                    ASSERT_EQ(parts.prims.size(), whole.prims.size());
+                    for (std::size_t k = 0; k < whole.prims.size(); ++k) {
+                        EXPECT_EQ(parts.prims[k].v, whole.prims[k].v);
+                        EXPECT_EQ(parts.prims[k].provoking, whole.prims[k].provoking);
+                        EXPECT_EQ(parts.prims[k].edges, whole.prims[k].edges);
+                    }
+                }
+        }
+    EXPECT_FALSE(splittable_assembly(PrimitiveType::LineStrip));
+    EXPECT_FALSE(splittable_assembly(PrimitiveType::LineLoop));
+    EXPECT_FALSE(splittable_assembly(PrimitiveType::Polygon));
 }
 
 TEST(Assembly, TriangleStripAlternatesWindingToKeepOrientation) {

@@ -54,6 +54,64 @@ TEST(Threads, ImageIsBitIdenticalFor124Threads) {
     EXPECT_EQ(diff4, 0);
 }
 
+// Draws large enough to be set up in parallel (Renderer::draw splits the primitives of
+// splittable types into consecutive ranges): every such type, unordered blending without a
+// depth test (any change of order shows), flat shading, polygon mode LINE with a stipple,
+// polygon offset and clipped geometry; the same image, depth and sample count at 1, 2 and 3
+// threads.
+void large_scene(Renderer& r, Framebuffer& fb) {
+    fb.clear_color({0.1f, 0.1f, 0.1f, 1});
+    fb.clear_depth(1.0);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> pos(-30, 230), z(-1.3f, 1.3f), c(0, 1);
+    const PrimitiveType types[] = {PrimitiveType::Triangles,   PrimitiveType::TriangleStrip,
+                                   PrimitiveType::TriangleFan, PrimitiveType::Quads,
+                                   PrimitiveType::QuadStrip,   PrimitiveType::Points,
+                                   PrimitiveType::Lines};
+    for (int d = 0; d < 10; ++d) {
+        RenderState s = window_state(200, 150);
+        s.depth.test_enabled = d % 2 == 0;
+        s.fragment.blend.enabled = d % 2 == 1;
+        s.fragment.blend.src_rgb = BlendFactor::SrcAlpha;
+        s.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
+        s.raster.shade_model = d % 3 == 0 ? ShadeModel::Flat : ShadeModel::Smooth;
+        if (d % 4 == 3) {
+            s.raster.front_mode = s.raster.back_mode = PolygonMode::Line;
+            s.raster_ops.line_stipple.enabled = true;
+            s.raster_ops.line_stipple.pattern = 0x3F17;
+        }
+        if (d % 5 == 1) {
+            s.raster_ops.offset.fill = true;
+            s.raster_ops.offset.factor = 1.5f;
+            s.raster_ops.offset.units = 2.0f;
+        }
+        Mesh m;
+        for (int i = 0; i < 13000; ++i)
+            m.vertex(pos(rng), pos(rng), z(rng), Rgba{c(rng), c(rng), c(rng), 0.6f});
+        r.draw(s, types[d % 7], m.stream(), fb);
+    }
+}
+
+TEST(Threads, LargeDrawsSetUpInParallelGiveTheSameImage) {
+    Framebuffer one(200, 150), two(200, 150), three(200, 150);
+    Renderer r1(RendererOptions{1}), r2(RendererOptions{2}), r3(RendererOptions{3});
+    large_scene(r1, one);
+    large_scene(r2, two);
+    large_scene(r3, three);
+    EXPECT_EQ(r1.samples_passed(), r2.samples_passed());
+    EXPECT_EQ(r1.samples_passed(), r3.samples_passed());
+    int diff2 = 0, diff3 = 0, drawn = 0;
+    for (int y = 0; y < 150; ++y)
+        for (int x = 0; x < 200; ++x) {
+            diff2 += one.pixel(x, y) != two.pixel(x, y) || one.depth(x, y) != two.depth(x, y);
+            diff3 += one.pixel(x, y) != three.pixel(x, y) || one.depth(x, y) != three.depth(x, y);
+            drawn += one.pixel(x, y) != Rgba8{26, 26, 26, 255};
+        }
+    EXPECT_EQ(diff2, 0);
+    EXPECT_EQ(diff3, 0);
+    EXPECT_GT(drawn, 25000);
+}
+
 // Progress (RendererOptions::on_tile_row): the tiles drawn a row at a time, reported after each
 // row, give the same image.
 TEST(Threads, TileRowProgressReportsEveryRowAndKeepsTheImage) {
