@@ -108,12 +108,24 @@ void emit_coord1(Context& ctx, double u) {
     CurrentAttributes a = ctx.current;
     const std::optional<Vec4> p = evaluate1(ctx.eval, u, a);
     // Without a vertex map nothing is generated; outside Begin/End a vertex has no effect.
-    if (p && ctx.immediate.active()) ctx.immediate.add_vertex(*p, a);
+    if (p && ctx.immediate.active()) {
+        // Attributes of its own, not the current ones (which evaluation leaves alone): every
+        // one is compared for this vertex and again for the next.
+        ctx.immediate.touch(Immediate::kAllAttributes);
+        ctx.immediate.add_vertex(*p, a);
+        ctx.immediate.touch(Immediate::kAllAttributes);
+    }
 }
 void emit_coord2(Context& ctx, double u, double v) {
     CurrentAttributes a = ctx.current;
     const std::optional<Vec4> p = evaluate2(ctx.eval, u, v, a);
-    if (p && ctx.immediate.active()) ctx.immediate.add_vertex(*p, a);
+    if (p && ctx.immediate.active()) {
+        // Attributes of its own, not the current ones (which evaluation leaves alone): every
+        // one is compared for this vertex and again for the next.
+        ctx.immediate.touch(Immediate::kAllAttributes);
+        ctx.immediate.add_vertex(*p, a);
+        ctx.immediate.touch(Immediate::kAllAttributes);
+    }
 }
 void eval_point1(Context& ctx, GLint i) {
     const EvalAttrib& g = ctx.eval.attrib;

@@ -19,6 +19,7 @@ void color(float r, float g, float b, float a) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { color(r, g, b, a); })) return;
     ctx->current.color = {r, g, b, a};
+    ctx->immediate.touch(Immediate::kColor);
     if (ctx->immediate.active()) ctx->immediate.color_given();
     if (ctx->lighting.color_material.enabled) ctx->apply_color_material();
 }
@@ -27,6 +28,7 @@ void secondary_color(float r, float g, float b) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { secondary_color(r, g, b); })) return;
     ctx->current.secondary_color = {r, g, b, 1};
+    ctx->immediate.touch(Immediate::kSecondaryColor);
     if (ctx->immediate.active()) ctx->immediate.secondary_color_given();
 }
 
@@ -34,12 +36,14 @@ void normal(float x, float y, float z) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { normal(x, y, z); })) return;
     ctx->current.normal = {x, y, z};
+    ctx->immediate.touch(Immediate::kNormal);
 }
 
 void tex_coord(float s, float t, float r, float q) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { tex_coord(s, t, r, q); })) return;
     ctx->current.tex_coord[0] = {s, t, r, q};
+    ctx->immediate.touch(Immediate::kTexCoord0);
 }
 
 void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
@@ -48,18 +52,21 @@ void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
     const auto u = static_cast<long>(unit) - GL_TEXTURE0;
     if (u < 0 || u >= kMaxTextureUnits) return ctx->record_error(GL_INVALID_ENUM);
     ctx->current.tex_coord[static_cast<std::size_t>(u)] = {s, t, r, q};
+    ctx->immediate.touch(Immediate::kTexCoord0 << u);
 }
 
 void fog_coord(float c) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { fog_coord(c); })) return;
     ctx->current.fog_coord = c;
+    ctx->immediate.touch(Immediate::kFogCoord);
 }
 
 void index(float c) {
     Context* ctx = current_context();
     if (!ctx || ctx->compiled([=] { index(c); })) return;
     ctx->current.index = c;
+    ctx->immediate.touch(Immediate::kIndex);
 }
 
 void edge_flag(bool flag) {

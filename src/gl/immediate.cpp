@@ -25,6 +25,7 @@ AttributeArray ImmediateAttribute::stream() const {
 void Immediate::begin(PrimitiveType mode) {
     active_ = true;
     color_given_ = secondary_given_ = false;
+    touched_ = kAllAttributes; // the first vertex takes every attribute
     mode_ = mode;
     // clear() keeps the capacity: steady-state immediate mode allocates nothing.
     position_.clear(), color_.clear(), secondary_.clear(), normal_.clear(), fog_.clear();
@@ -36,15 +37,21 @@ void Immediate::begin(PrimitiveType mode) {
 void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     const std::size_t n = size();
     position_.push_back(p);
-    // Each attribute compared in place (add_given), the normal as its three floats, the fog
-    // coordinate and the index as one.
-    color_.add_given(n, &c.color, sizeof(Vec4));
-    secondary_.add_given(n, &c.secondary_color, sizeof(Vec4));
-    normal_.add_given(n, &c.normal, sizeof(Vec3));
-    fog_.add_given(n, &c.fog_coord, sizeof(float));
-    index_.add_given(n, &c.index, sizeof(float));
+    // Each attribute that may have changed or already varies, compared in place (add_given):
+    // the normal as its three floats, the fog coordinate and the index as one. An untouched
+    // constant attribute still holds this vertex's value.
+    const unsigned t = touched_;
+    touched_ = 0;
+    const auto add = [&]<std::size_t bytes>(ImmediateAttribute& a, unsigned bit, const void* v) {
+        if ((t & bit) || a.varies()) a.add_given<bytes>(n, v);
+    };
+    add.operator()<sizeof(Vec4)>(color_, kColor, &c.color);
+    add.operator()<sizeof(Vec4)>(secondary_, kSecondaryColor, &c.secondary_color);
+    add.operator()<sizeof(Vec3)>(normal_, kNormal, &c.normal);
+    add.operator()<sizeof(float)>(fog_, kFogCoord, &c.fog_coord);
+    add.operator()<sizeof(float)>(index_, kIndex, &c.index);
     for (std::size_t u = 0; u < tex_.size(); ++u)
-        tex_[u].add_given(n, &c.tex_coord[u], sizeof(Vec4));
+        add.operator()<sizeof(Vec4)>(tex_[u], kTexCoord0 << u, &c.tex_coord[u]);
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
 }
 

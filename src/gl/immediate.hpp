@@ -44,20 +44,22 @@ class ImmediateAttribute {
     /// add() of the value whose first `bytes` bytes are those at `given` and whose other
     /// components are the fill, compared where it lies: building the Vec4 on the stack first
     /// and reading it back costs a stalled load a vertex (store forwarding).
-    void add_given(std::size_t vertex, const void* given, std::size_t bytes) {
+    template <std::size_t bytes> // a constant, so that the copies and the compare inline
+    void add_given(std::size_t vertex, const void* given) {
         if (varies_) {
-            std::memcpy(&values_.emplace_back(fill_), given, bytes);
+            std::memcpy(static_cast<void*>(&values_.emplace_back(fill_)), given, bytes);
         } else if (vertex == 0) {
             first_ = fill_;
-            std::memcpy(&first_, given, bytes);
+            std::memcpy(static_cast<void*>(&first_), given, bytes);
         } else if (std::memcmp(given, &first_, bytes) != 0) { // -0 and NaN bits count
             make_array(vertex);
-            std::memcpy(&values_.emplace_back(fill_), given, bytes);
+            std::memcpy(static_cast<void*>(&values_.emplace_back(fill_)), given, bytes);
         }
     }
     /// One value a vertex from now on, whatever the values: the `vertices` added so far as an
     /// array of the first value.
     void make_array(std::size_t vertices);
+    bool varies() const { return varies_; }
     /// The stream's view: an array while the values vary, else the constant.
     AttributeArray stream() const;
 
@@ -76,7 +78,15 @@ class Immediate {
     std::size_t size() const { return edge_flags_.size(); }
 
     void begin(PrimitiveType mode);
-    /// Appends one vertex at object position `p` with the current attributes.
+    /// Which current attributes a call may have changed since the last vertex (touch): only
+    /// those, and those that already vary, are looked at by the next add_vertex.
+    static constexpr unsigned kColor = 1, kSecondaryColor = 2, kNormal = 4, kFogCoord = 8,
+                              kIndex = 16, kTexCoord0 = 32; // unit u: kTexCoord0 << u
+    static constexpr unsigned kAllAttributes = ~0u;
+    void touch(unsigned attributes) { touched_ |= attributes; }
+    /// Appends one vertex at object position `p` with the current attributes. Attributes not
+    /// touched since the previous vertex are taken to be unchanged: callers passing attributes
+    /// other than the context's current ones touch kAllAttributes first.
     void add_vertex(Vec4 p, const CurrentAttributes& current);
     /// glMaterial between Begin and End (spec 2.14.3: material is current state per vertex): the
     /// vertices given so far keep `before`, the next ones are lit with `after`. Throws
@@ -93,6 +103,7 @@ class Immediate {
 
   private:
     bool active_ = false, color_given_ = false, secondary_given_ = false;
+    unsigned touched_ = kAllAttributes;
     PrimitiveType mode_ = PrimitiveType::Points;
     std::vector<Vec4> position_;
     ImmediateAttribute color_{4}, secondary_{4}, normal_{4, {0, 0, 0, 0}}, fog_{1}, index_{1};

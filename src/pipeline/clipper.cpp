@@ -1,6 +1,5 @@
 #include "clipper.hpp"
 
-#include <bit>
 #include <cmath>
 #include <utility>
 
@@ -35,38 +34,6 @@ bool finite_vertex(const float* v, int slots) {
     for (int s = 0; s < slots; ++s)
         if (!std::isfinite(v[s])) return false;
     return true;
-}
-
-void store_clip_codes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, std::size_t n) {
-    std::uint32_t* code = vb.codes() + begin;
-    for (std::size_t i = 0; i < n; ++i) code[i] = 0;
-    for (int s = 0; s < L.count; ++s) { // !isfinite, as exponent bits all ones
-        const float* v = vb.slot(s) + begin;
-        for (std::size_t i = 0; i < n; ++i)
-            if ((std::bit_cast<std::uint32_t>(v[i]) & 0x7F800000u) == 0x7F800000u)
-                code[i] |= kNonFiniteCode;
-    }
-    const float* x = vb.slot(0) + begin;
-    const float* y = vb.slot(1) + begin;
-    const float* z = vb.slot(2) + begin;
-    const float* w = vb.slot(3) + begin;
-    // plane_distance's expressions; !(d >= 0) so that NaN is outside, as outcode.
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t c = 0;
-        c |= !(w[i] + x[i] >= 0.0f) ? 1u : 0u;
-        c |= !(w[i] - x[i] >= 0.0f) ? 2u : 0u;
-        c |= !(w[i] + y[i] >= 0.0f) ? 4u : 0u;
-        c |= !(w[i] - y[i] >= 0.0f) ? 8u : 0u;
-        c |= !(w[i] + z[i] >= 0.0f) ? 16u : 0u;
-        c |= !(w[i] - z[i] >= 0.0f) ? 32u : 0u;
-        code[i] |= c;
-    }
-    for (int p = 0; p < L.user_planes; ++p) {
-        const float* d = vb.slot(L.clip_dist + p) + begin;
-        const std::uint32_t bit = 1u << (kFrustumPlanes + p);
-        for (std::size_t i = 0; i < n; ++i)
-            if (!(d[i] >= 0.0f)) code[i] |= bit;
-    }
 }
 
 bool clip_coded_triangle(ClipPolygon& poly, unsigned edges, unsigned any, const VertexLayout& L,

@@ -148,11 +148,15 @@ void PrimitiveStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
     gather(b, poly_.v[1]);
     gather(c, poly_.v[2]);
     if (!clip_coded_triangle(poly_, edges, ca | cb | cc, vl_, scratch_)) return;
-    gather(provoking, vp2_); // flat colours come from the original vertex
+    // Flat colours come from the original vertex; only flat attributes read it.
+    if (rl_.flat > 0) gather(provoking, vp2_);
+    // Edges and vertices (polygon modes LINE and POINT) need the float window positions.
+    const bool filled = state_.raster.front_mode == PolygonMode::Fill &&
+                        state_.raster.back_mode == PolygonMode::Fill;
     const int n = poly_.count;
     for (int i = 0; i < n; ++i)
         if (!to_window(poly_.v[static_cast<std::size_t>(i)].data(), vp_,
-                       win_[static_cast<std::size_t>(i)]))
+                       win_[static_cast<std::size_t>(i)], !filled))
             return;
 
     // Facing and culling (facing.hpp): the same in rasterization and feedback.

@@ -10,7 +10,7 @@ namespace {
 
 std::int64_t snap(double v) {
     const double c = std::clamp(v, -kCoordLimit, kCoordLimit);
-    return std::llround(c * static_cast<double>(kSubpixel));
+    return round_half_away(c * static_cast<double>(kSubpixel)); // |c * 256| <= 2^28
 }
 
 // Pixels whose centre (p + 1/2) lies in the sub-pixel interval [lo, hi].
@@ -59,7 +59,8 @@ int rounded_width(float w) {
     return static_cast<int>(std::min(w, 4096.0f) + 0.5f);
 }
 
-bool to_window(const float* clip, const ViewportTransform& vp, WindowVertex& out) {
+bool to_window(const float* clip, const ViewportTransform& vp, WindowVertex& out,
+               bool float_position) {
     const float w = clip[3];
     if (!(w > 0.0f) || !std::isfinite(w)) return false;
     const double inv = 1.0 / static_cast<double>(w);
@@ -68,6 +69,8 @@ bool to_window(const float* clip, const ViewportTransform& vp, WindowVertex& out
     out.z = std::clamp(static_cast<double>(clip[2]) * inv * vp.z_scale + vp.z_bias, 0.0, 1.0);
     out.inv_w = static_cast<float>(inv);
     out.slots = clip;
+    if (!float_position)
+        return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.inv_w);
     const float inv_f = 1.0f / w;
     // llvmpipe's vertex code fuses the viewport's multiply-add.
     out.x_float =

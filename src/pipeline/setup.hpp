@@ -22,6 +22,18 @@ constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+/// std::llround for |x| < 2^62 (ties away from zero), inline: the truncation and the remainder
+/// x - trunc(x) are exact, so the result is llround's for every such double. NaN gives what
+/// llround and the conversion give on x86-64 (the most negative value).
+inline std::int64_t round_half_away(double x) {
+    if (!(x == x)) return INT64_MIN;
+    auto i = static_cast<std::int64_t>(x);
+    const double frac = x - static_cast<double>(i);
+    if (frac >= 0.5) ++i;
+    if (frac <= -0.5) --i;
+    return i;
+}
+
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
 /// Window coordinates are clamped to +-kCoordLimit before snapping (they are inside the viewport
@@ -95,7 +107,10 @@ struct PointSquare {
 PointSquare point_square(float x_float, float y_down_float, float size, int framebuffer_height);
 
 /// Divides by w and applies the viewport; false if w is not positive and finite.
-bool to_window(const float* clip, const ViewportTransform& vp, WindowVertex& out);
+/// `float_position`: also x_float and y_down_float, which only lines and points read (a filled
+/// triangle skips their division and fused multiply-adds).
+bool to_window(const float* clip, const ViewportTransform& vp, WindowVertex& out,
+               bool float_position = true);
 
 /// Flat values of raster attributes [interp, total) from the provoking vertex's slots.
 void fill_flat(const RasterLayout& r, int face, const float* provoking, float* flat);

@@ -123,6 +123,37 @@ TEST_F(GlEval, HighestDimensionMapsWinAndCurrentValuesStay) {
     EXPECT_EQ(glGetError(), GL_NO_ERROR);
 }
 
+TEST_F(GlEval, AVertexAfterAnEvaluatedOneTakesTheCurrentAttributes) {
+    // Immediate mode looks only at the attributes a call touched since the previous vertex;
+    // an evaluated vertex brings attributes of its own, so the glVertex after it must get the
+    // current colour again (red), not the evaluated one (green). 8x6 buffer, identity
+    // matrices: NDC (x, y) is pixel (4 + 4x, 3 + 3y).
+    const GLfloat v3[2 * 3] = {-0.6f, -0.5f, 0, -0.6f, -0.5f, 0};
+    const GLfloat c4[2 * 4] = {0, 1, 0, 1, 0, 1, 0, 1};
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 2, v3);
+    glMap1f(GL_MAP1_COLOR_4, 0, 1, 4, 2, c4);
+    glEnable(GL_MAP1_VERTEX_3);
+    glEnable(GL_MAP1_COLOR_4);
+    glDisable(GL_DITHER);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1, 0, 0);
+    glBegin(GL_POINTS);
+    glEvalCoord1f(0.5f);     // pixel (1, 1), green: the first vertex, so far a constant
+    glVertex2f(0.4f, 0.5f);  // pixel (5, 4), red: no call touched the colour since
+    glVertex2f(0.4f, -0.5f); // pixel (5, 1), red
+    glEnd();
+    glFinish();
+    const auto rgb = [&](int x, int y) {
+        const unsigned char* p = pixel(x, y);
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    EXPECT_EQ(rgb(5, 4), (std::array<int, 3>{255, 0, 0}));
+    EXPECT_EQ(rgb(1, 1), (std::array<int, 3>{0, 255, 0}));
+    EXPECT_EQ(rgb(5, 1), (std::array<int, 3>{255, 0, 0}));
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+}
+
 TEST_F(GlEval, AutoNormalIsTheNormalizedCrossProductOfThePartials) {
     // A bilinear patch over the domain [0,2] x [1,3] (not the unit square: the chain rule's
     // factors are equal here, but the orientation depends on both partials).

@@ -60,14 +60,14 @@ TEST(ImmediateAttribute, GivenComponentsAreComparedInPlaceAndTheRestIsTheFill) {
     ImmediateAttribute given(4, Vec4{0, 0, 0, 0}), whole(4);
     const Vec3 normals[] = {{0, 0, 1}, {0, 0, 1}, {0.5f, -0.0f, 2}, {0.5f, -0.0f, 2}};
     for (std::size_t v = 0; v < 2; ++v) {
-        given.add_given(v, &normals[v], sizeof(Vec3));
+        given.add_given<sizeof(Vec3)>(v, &normals[v]);
         whole.add(v, Vec4{normals[v].x, normals[v].y, normals[v].z, 0});
     }
     EXPECT_EQ(given.stream().data, nullptr); // equal so far: one constant
     EXPECT_EQ(given.stream().constant.z, 1.0f);
     EXPECT_EQ(given.stream().constant.w, 0.0f);
     for (std::size_t v = 2; v < 4; ++v) {
-        given.add_given(v, &normals[v], sizeof(Vec3));
+        given.add_given<sizeof(Vec3)>(v, &normals[v]);
         whole.add(v, Vec4{normals[v].x, normals[v].y, normals[v].z, 0});
     }
     ASSERT_NE(given.stream().data, nullptr);
@@ -76,8 +76,8 @@ TEST(ImmediateAttribute, GivenComponentsAreComparedInPlaceAndTheRestIsTheFill) {
     // One given float (a fog coordinate): the fill supplies (0, 0, 1) after it.
     ImmediateAttribute fog(1);
     const float c[] = {3.0f, 4.0f};
-    fog.add_given(0, &c[0], sizeof(float));
-    fog.add_given(1, &c[1], sizeof(float));
+    fog.add_given<sizeof(float)>(0, &c[0]);
+    fog.add_given<sizeof(float)>(1, &c[1]);
     ASSERT_NE(fog.stream().data, nullptr);
     EXPECT_EQ(fog.stream().data[4], 4.0f);
     EXPECT_EQ(fog.stream().data[7], 1.0f);

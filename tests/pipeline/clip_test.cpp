@@ -4,8 +4,11 @@
 #include "pipeline/clipper.hpp"
 #include "pipeline_test_util.hpp"
 
+#include "every_simd_target.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -175,8 +178,9 @@ TEST(Clip, ZeroAndNegativeWDrawNothingWithoutDividingByZero) {
 }
 
 TEST(Clip, StoredClipCodesAreTheOutcodeAndTheFiniteCheckOfEachVertex) {
-    // store_clip_codes (once a vertex, in the vertex stage) against outcode and finite_vertex
-    // on the gathered vertex, with user planes and hostile values in every slot.
+    // store_clip_codes (once a vertex, in the vertex stage, in SIMD) against outcode and
+    // finite_vertex on the gathered vertex, with user planes and hostile values in every slot,
+    // on every compiled Highway target.
     pipeline::VertexLayout L;
     L.count = 12;
     L.clip_dist = 9;
@@ -191,18 +195,23 @@ TEST(Clip, StoredClipCodesAreTheOutcodeAndTheFiniteCheckOfEachVertex) {
     for (int s = 0; s < L.count; ++s)
         for (std::size_t i = 0; i < n; ++i)
             vb.slot(s)[i] = rng() % 40 == 0 ? specials[rng() % 6] : u(rng);
-    pipeline::store_clip_codes(vb, L, 0, 300);
-    pipeline::store_clip_codes(vb, L, 300, n - 300);
     int outside = 0, nonfinite = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        pipeline::ClipVertex v{};
-        for (int s = 0; s < L.count; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
-        std::uint32_t want = pipeline::outcode(v.data(), L);
-        if (!pipeline::finite_vertex(v.data(), L.count)) want |= pipeline::kNonFiniteCode;
-        ASSERT_EQ(vb.codes()[i], want) << "vertex " << i;
-        outside += (want & ~pipeline::kNonFiniteCode) != 0;
-        nonfinite += (want & pipeline::kNonFiniteCode) != 0;
-    }
+    const auto tried = test::on_every_simd_target([&] {
+        std::fill(vb.codes(), vb.codes() + n, 0xDEADu);
+        pipeline::store_clip_codes(vb, L, 0, 300);
+        pipeline::store_clip_codes(vb, L, 300, n - 300);
+        outside = nonfinite = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            pipeline::ClipVertex v{};
+            for (int s = 0; s < L.count; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
+            std::uint32_t want = pipeline::outcode(v.data(), L);
+            if (!pipeline::finite_vertex(v.data(), L.count)) want |= pipeline::kNonFiniteCode;
+            ASSERT_EQ(vb.codes()[i], want) << "vertex " << i;
+            outside += (want & ~pipeline::kNonFiniteCode) != 0;
+            nonfinite += (want & pipeline::kNonFiniteCode) != 0;
+        }
+    });
+    RecordProperty("targets", test::target_names(tried));
     EXPECT_GT(outside, 100);
     EXPECT_GT(nonfinite, 50);
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -186,6 +187,35 @@ TEST(FillRule, HugeCoordinatesAreBoundedAndDegenerateTrianglesDrawNothing) {
     draw(c, {5, 5}, {5, 5}, {5, 5});
     draw(c, {1, 1}, {10, 10}, {20, 20}); // collinear
     for (int v : c.hits) ASSERT_EQ(v, 1);
+}
+
+TEST(Snap, RoundHalfAwayIsLlroundOnEveryKindOfDouble) {
+    // Set-up snaps window coordinates with round_half_away instead of a libm call: the same
+    // integers on halfway values, values one ulp either side of them, and random values.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-3e8, 3e8);
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              0.5,
+                              -0.5,
+                              1.5,
+                              -1.5,
+                              2.5,
+                              -2.5,
+                              0.49999999999999994,
+                              -0.49999999999999994,
+                              268435456.5,
+                              -268435456.5};
+    for (int i = 0; i < 20000; ++i) {
+        const double h = std::floor(u(rng)) + 0.5;
+        xs.push_back(h);
+        xs.push_back(std::nextafter(h, 0.0));
+        xs.push_back(std::nextafter(h, h * 2));
+        xs.push_back(u(rng));
+        xs.push_back(u(rng) * 1e-6);
+    }
+    for (const double x : xs)
+        ASSERT_EQ(pipeline::round_half_away(x), std::llround(x)) << std::hexfloat << x;
 }
 
 } // namespace

@@ -1,0 +1,84 @@
+// store_clip_codes (clipper.hpp) in SIMD (Highway, run-time dispatch): a lane a vertex, the
+// exponent test of every slot and plane_distance's sums compared with >= 0 as outcode does (NaN
+// outside); the tail vertices in the same arithmetic, scalar.
+#include "clipper.hpp"
+
+#include <bit>
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "pipeline/clip_codes.cpp"
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace candela::pipeline {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+std::uint32_t scalar_code(const VertexBuffer& vb, const VertexLayout& L, std::size_t i) {
+    std::uint32_t c = 0;
+    for (int s = 0; s < L.count; ++s) // !isfinite: exponent bits all ones
+        if ((std::bit_cast<std::uint32_t>(vb.get(s, i)) & 0x7F800000u) == 0x7F800000u)
+            c = kNonFiniteCode;
+    const float x = vb.get(0, i), y = vb.get(1, i), z = vb.get(2, i), w = vb.get(3, i);
+    c |= !(w + x >= 0.0f) ? 1u : 0u;
+    c |= !(w - x >= 0.0f) ? 2u : 0u;
+    c |= !(w + y >= 0.0f) ? 4u : 0u;
+    c |= !(w - y >= 0.0f) ? 8u : 0u;
+    c |= !(w + z >= 0.0f) ? 16u : 0u;
+    c |= !(w - z >= 0.0f) ? 32u : 0u;
+    for (int p = 0; p < L.user_planes; ++p)
+        if (!(vb.get(L.clip_dist + p, i) >= 0.0f)) c |= 1u << (kFrustumPlanes + p);
+    return c;
+}
+
+void StoreClipCodes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, std::size_t n) {
+    std::uint32_t* code = vb.codes();
+    std::size_t i = begin;
+    const std::size_t end = begin + n;
+#if HWY_TARGET != HWY_SCALAR
+    const hn::ScalableTag<float> df;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const std::size_t lanes = hn::Lanes(df);
+    const auto exponent = hn::Set(du, 0x7F800000u);
+    const auto zero = hn::Zero(df);
+    // Bit `bit` in the lanes whose distance d is not >= 0 (NaN included).
+    const auto outside = [&](hn::Vec<decltype(df)> d, std::uint32_t bit) {
+        return hn::IfThenZeroElse(hn::RebindMask(du, hn::Ge(d, zero)), hn::Set(du, bit));
+    };
+    for (; i + lanes <= end; i += lanes) {
+        auto c = hn::Zero(du);
+        for (int s = 0; s < L.count; ++s) {
+            const auto bits = hn::BitCast(du, hn::LoadU(df, vb.slot(s) + i));
+            c = hn::Or(c, hn::IfThenElseZero(hn::Eq(hn::And(bits, exponent), exponent),
+                                             hn::Set(du, kNonFiniteCode)));
+        }
+        const auto x = hn::LoadU(df, vb.slot(0) + i), y = hn::LoadU(df, vb.slot(1) + i);
+        const auto z = hn::LoadU(df, vb.slot(2) + i), w = hn::LoadU(df, vb.slot(3) + i);
+        c = hn::Or(c, hn::Or(outside(hn::Add(w, x), 1u), outside(hn::Sub(w, x), 2u)));
+        c = hn::Or(c, hn::Or(outside(hn::Add(w, y), 4u), outside(hn::Sub(w, y), 8u)));
+        c = hn::Or(c, hn::Or(outside(hn::Add(w, z), 16u), outside(hn::Sub(w, z), 32u)));
+        for (int p = 0; p < L.user_planes; ++p)
+            c = hn::Or(c, outside(hn::LoadU(df, vb.slot(L.clip_dist + p) + i),
+                                  1u << (kFrustumPlanes + p)));
+        hn::StoreU(c, du, code + i);
+    }
+#endif
+    for (; i < end; ++i) code[i] = scalar_code(vb, L, i);
+}
+
+} // namespace HWY_NAMESPACE
+} // namespace candela::pipeline
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace candela::pipeline {
+
+HWY_EXPORT(StoreClipCodes);
+
+void store_clip_codes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, std::size_t n) {
+    HWY_DYNAMIC_DISPATCH(StoreClipCodes)(vb, L, begin, n);
+}
+
+} // namespace candela::pipeline
+#endif
