@@ -41,13 +41,15 @@ struct Renderer::Impl {
     FragmentOptions fragment;
     RoutineCache routines;
     VertexBuffer vertices;
-    PrimitiveBatch batch;
-    TileBins bins;
-    // Large draws set up in parallel (draw_split): per part of a round, its batch and bins.
-    std::vector<PrimitiveBatch> part_batches;
-    std::vector<TileBins> part_bins;
-    // Their stages, made for each such draw in storage kept from draw to draw (no allocation).
-    std::vector<std::optional<PrimitiveStage>> part_stages;
+    // Large draws set up in parallel: per part of a round, its batch, bins and stage (made for
+    // each such draw in storage kept from draw to draw: no allocation). A part a cache line:
+    // each thread writes its part's counters once a primitive, which must not share lines.
+    struct alignas(64) SetupPart {
+        PrimitiveBatch batch;
+        TileBins bins;
+        std::optional<PrimitiveStage> stage;
+    };
+    std::vector<SetupPart> parts;
     std::function<void(int, int)> on_tile_row; // RendererOptions::on_tile_row
     // ARB_occlusion_query: the running count, and one slot per tile for the draw being drawn.
     std::uint64_t samples_passed = 0;
@@ -215,30 +217,35 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ctx.point_smooth = ops.smooth.point;
     ctx.line_smooth = ops.smooth.line;
 
-    PrimitiveBatch& batch = impl_->batch;
-    TileBins& bins = impl_->bins;
+    // Part 0 is the batch of a draw set up on this thread alone.
+    const int threads = impl_->pool.size();
+    if (impl_->parts.size() < static_cast<std::size_t>(threads))
+        impl_->parts.resize(static_cast<std::size_t>(threads));
+    PrimitiveBatch& batch = impl_->parts[0].batch;
+    TileBins& bins = impl_->parts[0].bins;
     batch.clear();
     bins.reset(target.width(), target.height());
     std::vector<std::uint64_t>& tile_samples = impl_->tile_samples;
     // Rasterizes the binned parts, every tile walking part 0's primitives, then part 1's, ...:
     // the parts hold consecutive ranges of the draw, so each tile sees submission order.
-    auto flush_parts = [&](std::span<PrimitiveBatch> batches, std::span<TileBins> part_bins) {
+    using SetupPart = Impl::SetupPart;
+    auto flush_parts = [&](std::span<SetupPart> setup_parts) {
         std::size_t primitives = 0;
         std::uint64_t box_area = 0;
-        for (std::size_t k = 0; k < batches.size(); ++k) {
-            primitives += batches[k].size();
-            box_area += part_bins[k].box_area();
+        for (const SetupPart& part : setup_parts) {
+            primitives += part.batch.size();
+            box_area += part.bins.box_area();
         }
         if (primitives == 0) return;
-        const TileBins& layout = part_bins[0]; // every part's bins cover the same tiles
+        const TileBins& layout = setup_parts[0].bins; // every part's bins cover the same tiles
         // With on_tile_row (progress): one row of tiles per run, reported after each.
         const std::size_t per_run =
             impl_->on_tile_row ? static_cast<std::size_t>(layout.tiles_x()) : layout.tile_count();
         tile_samples.assign(layout.tile_count(), 0);
         std::vector<std::size_t>& busy = impl_->busy_tiles;
         const auto has_work = [&](std::size_t t) {
-            for (const TileBins& b : part_bins)
-                if (!b.bin(t).empty()) return true;
+            for (const SetupPart& part : setup_parts)
+                if (!part.bins.bin(t).empty()) return true;
             return false;
         };
         for (std::size_t first = 0; first < layout.tile_count(); first += per_run) {
@@ -276,9 +283,9 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                 const std::size_t tile = busy[run_index];
                 const pipeline::PixelRect rect = clip_rect(layout.rect(tile), ctx.bounds);
                 FragmentQuad q;
-                for (std::size_t k = 0; k < batches.size(); ++k) {
-                    const PrimitiveBatch& part = batches[k];
-                    for (const std::uint32_t e : part_bins[k].bin(tile)) {
+                for (const SetupPart& setup : setup_parts) {
+                    const PrimitiveBatch& part = setup.batch;
+                    for (const std::uint32_t e : setup.bins.bin(tile)) {
                         const std::size_t i = e & 0x3FFFFFFFu;
                         switch (static_cast<PrimitiveKind>(e >> 30)) {
                         case PrimitiveKind::Triangle:
@@ -306,12 +313,12 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                 impl_->on_tile_row(static_cast<int>(first / per_run) + 1, layout.tiles_y());
         }
         for (const std::uint64_t n : tile_samples) impl_->samples_passed += n; // per tile, summed
-        for (std::size_t k = 0; k < batches.size(); ++k) {
-            batches[k].clear();
-            part_bins[k].clear();
+        for (SetupPart& part : setup_parts) {
+            part.batch.clear();
+            part.bins.clear();
         }
     };
-    auto flush = [&] { flush_parts({&batch, 1}, {&bins, 1}); };
+    auto flush = [&] { flush_parts({impl_->parts.data(), 1}); };
     if (ctx.bounds.empty()) return;
 
     PrimitiveStage stage(state, vb, layouts, ctx,
@@ -327,7 +334,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
     if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb);
     const std::size_t primitives = primitive_count(type, ain.count);
-    const int parts = impl_->pool.size();
+    const int parts = threads;
     if (parts == 1 || !splittable_assembly(type) || primitives < kParallelSetupMinimum) {
         assemble(ain, stage);
         flush();
@@ -336,18 +343,14 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     // A large draw: rounds of primitives, each set up in `parts` consecutive ranges at once
     // (one stage, batch and bins a range), then rasterized with every tile taking the ranges in
     // order. A range's batch is not flushed while it fills: the round bounds it.
-    impl_->part_batches.resize(static_cast<std::size_t>(parts));
-    impl_->part_bins.resize(static_cast<std::size_t>(parts));
-    impl_->part_stages.resize(static_cast<std::size_t>(parts));
-    std::vector<std::optional<PrimitiveStage>>& stages = impl_->part_stages;
+    const std::span<SetupPart> setup(impl_->parts.data(), static_cast<std::size_t>(parts));
     const auto no_flush = [] {};
-    for (int k = 0; k < parts; ++k) {
-        const auto i = static_cast<std::size_t>(k);
-        impl_->part_batches[i].clear();
-        impl_->part_bins[i].reset(target.width(), target.height());
-        stages[i].emplace(state, vb, layouts, ctx,
-                          viewport_transform(state, target.width(), target.height()),
-                          impl_->part_batches[i], impl_->part_bins[i], no_flush);
+    for (SetupPart& part : setup) {
+        part.batch.clear();
+        part.bins.reset(target.width(), target.height());
+        part.stage.emplace(state, vb, layouts, ctx,
+                           viewport_transform(state, target.width(), target.height()), part.batch,
+                           part.bins, no_flush);
     }
     const std::size_t round = PrimitiveStage::kBatchLimit * static_cast<std::size_t>(parts);
     for (std::size_t p0 = 0; p0 < primitives; p0 += round) {
@@ -356,11 +359,11 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             AssemblyInput range = ain;
             range.first_primitive = p0 + (p1 - p0) * k / static_cast<std::size_t>(parts);
             range.primitive_end = p0 + (p1 - p0) * (k + 1) / static_cast<std::size_t>(parts);
-            assemble(range, *stages[k]);
+            assemble(range, *setup[k].stage);
         });
-        flush_parts(impl_->part_batches, impl_->part_bins);
+        flush_parts(setup);
     }
-    for (auto& stage_k : stages) stage_k.reset(); // they refer to this draw's state
+    for (SetupPart& part : setup) part.stage.reset(); // they refer to this draw's state
 }
 
 // Pixel rectangles (pixel_rect.cpp) on this renderer's workers.

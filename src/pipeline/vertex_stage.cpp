@@ -39,12 +39,25 @@ void fetch(const AttributeArray& a, std::size_t begin, std::size_t n, Soa4& out)
 }
 
 void transform(const Mat4& m, const Soa4& in, std::size_t n, Soa4& out) {
+    // The matrix in locals and the arrays unaliased, so the loop vectorizes (the same
+    // operations in the same order in every lane: no reassociation without -ffast-math).
+    float a[4][4];
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) a[r][c] = m(r, c);
+    const float* __restrict ix = in.x;
+    const float* __restrict iy = in.y;
+    const float* __restrict iz = in.z;
+    const float* __restrict iw = in.w;
+    float* __restrict ox = out.x;
+    float* __restrict oy = out.y;
+    float* __restrict oz = out.z;
+    float* __restrict ow = out.w;
     for (std::size_t i = 0; i < n; ++i) {
-        const float x = in.x[i], y = in.y[i], z = in.z[i], w = in.w[i];
-        out.x[i] = m(0, 0) * x + m(0, 1) * y + m(0, 2) * z + m(0, 3) * w;
-        out.y[i] = m(1, 0) * x + m(1, 1) * y + m(1, 2) * z + m(1, 3) * w;
-        out.z[i] = m(2, 0) * x + m(2, 1) * y + m(2, 2) * z + m(2, 3) * w;
-        out.w[i] = m(3, 0) * x + m(3, 1) * y + m(3, 2) * z + m(3, 3) * w;
+        const float x = ix[i], y = iy[i], z = iz[i], w = iw[i];
+        ox[i] = a[0][0] * x + a[0][1] * y + a[0][2] * z + a[0][3] * w;
+        oy[i] = a[1][0] * x + a[1][1] * y + a[1][2] * z + a[1][3] * w;
+        oz[i] = a[2][0] * x + a[2][1] * y + a[2][2] * z + a[2][3] * w;
+        ow[i] = a[3][0] * x + a[3][1] * y + a[3][2] * z + a[3][3] * w;
     }
 }
 
@@ -112,11 +125,14 @@ void run_vertex_stage(const VertexStageInput& in, VertexBuffer& out, std::size_t
         if (key.normals) {
             fetch(s.normal, b, n, tmp);
             const Mat4& m = in.transforms.normal;
+            const float m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1),
+                        m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1),
+                        m22 = m(2, 2); // in locals, so the loop vectorizes
             for (std::size_t i = 0; i < n; ++i) {
                 const float x = tmp.x[i], y = tmp.y[i], z = tmp.z[i];
-                nrm.x[i] = m(0, 0) * x + m(0, 1) * y + m(0, 2) * z;
-                nrm.y[i] = m(1, 0) * x + m(1, 1) * y + m(1, 2) * z;
-                nrm.z[i] = m(2, 0) * x + m(2, 1) * y + m(2, 2) * z;
+                nrm.x[i] = m00 * x + m01 * y + m02 * z;
+                nrm.y[i] = m10 * x + m11 * y + m12 * z;
+                nrm.z[i] = m20 * x + m21 * y + m22 * z;
             }
             if (key.normalize == 1) {
                 const float f = in.transforms.rescale;
