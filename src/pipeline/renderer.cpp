@@ -2,6 +2,7 @@
 // assembly and set-up into a batch binned by tile, then the tiles drawn in parallel, one worker
 // per tile, primitives in submission order.
 #include "candela/pipeline.hpp"
+#include "candela/pipeline_lighting.hpp"
 
 #include "assembly.hpp"
 #include "fragment_program.hpp"
@@ -158,6 +159,24 @@ StateKey draw_key(const RenderState& state, const Framebuffer& target) {
     return key;
 }
 
+// Lighting turns the colour sum on (spec 3.9), but in SINGLE_COLOR mode every lit secondary
+// colour is (0, 0, 0): the sum then only clamps the primary colour, which the fast path's RGBA8
+// store does anyway (clamp01(p + 0) = clamp01(p) for every float p). Such draws skip the
+// secondary colour's planes and interpolation, with the same image.
+bool sum_only_clamps(const RenderState& state, const StateKey& key, const VertexStream& stream) {
+    if (!key.color_sum || key.fragment_ops || key.index_mode || state.color_sum.enabled ||
+        !state.lighting.enabled || !state.lighting.prepared ||
+        static_cast<ShadeModel>(key.shade) == ShadeModel::Phong)
+        return false;
+    const auto single = [](const PreparedLighting* p) {
+        return p && p->params.model.color_control == ColorControl::SingleColor;
+    };
+    if (!single(state.lighting.prepared.get())) return false;
+    for (const LightingSegment& seg : stream.lighting_segments)
+        if (!single(seg.lighting)) return false;
+    return true;
+}
+
 } // namespace
 
 // For Renderer::feedback (feedback_stage.cpp): the same validation and viewport as draw().
@@ -175,7 +194,8 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
             state.fragment.index.mode
                 ? "draw: colour-index state (fragment.index.mode) on an RGBA target"
                 : "draw: RGBA state on a colour-index target (set fragment.index.mode)");
-    const StateKey key = draw_key(state, target);
+    StateKey key = draw_key(state, target);
+    if (sum_only_clamps(state, key, stream)) key.color_sum = 0;
     const Routines& routines = impl_->routines.get(key);
     const Layouts layouts = make_layouts(state, key);
 

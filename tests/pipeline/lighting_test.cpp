@@ -2,6 +2,7 @@
 // (Gouraud), per fragment (Phong), two-sided selection by facing, flat shading of lit colours, and
 // the chapter's point: a large quad under a spotlight loses the highlight under Gouraud shading
 // and keeps it under Phong shading.
+#include "candela/transforms.hpp"
 #include "lighting_scenes.hpp"
 #include "pipeline/vertex_stage.hpp"
 
@@ -215,6 +216,56 @@ TEST(PipelineLighting, FlatShadingUsesTheLitProvokingVertex) {
     Framebuffer fb(16, 16);
     r.draw(s, PrimitiveType::Triangles, m.stream(), fb);
     EXPECT_EQ(fb.pixel(5, 3), (Rgba8{51, 51, 51, 255})); // 0.8 * 0.25 = 0.2 -> 51
+}
+
+TEST(PipelineLighting, SingleColourLightingDrawsTheSameWithoutTheZeroSecondaryColour) {
+    // Lighting turns the colour sum on; in SINGLE_COLOR mode the secondary colour is zero and
+    // the renderer drops it from draws whose fragment chain only stores (Renderer::draw,
+    // sum_only_clamps). Enabling the colour sum explicitly keeps it: the images must be equal.
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> d(-1.6f, 1.6f), c(0, 1);
+    for (int round = 0; round < 6; ++round) {
+        LightingParams p = random_params(rng);
+        p.model.color_control = ColorControl::SingleColor;
+        p.model.two_sided = round % 2 == 0;
+        RenderState s = window_state(96, 80);
+        s.transform.projection = perspective(50.0f, 96.0f / 80.0f, 0.5f, 20.0f);
+        s.transform.modelview = translate(0, 0, -3.5f);
+        s.viewport.rect = ViewportRect{0, 0, 96, 80};
+        s.lighting.enabled = true;
+        s.lighting.prepared = prepare_lighting(p);
+        s.depth.test_enabled = true;
+        s.raster.shade_model = round % 3 == 2 ? ShadeModel::Flat : ShadeModel::Smooth;
+        std::vector<float> pos, nrm, col;
+        for (int i = 0; i < 900; ++i) {
+            pos.insert(pos.end(), {d(rng), d(rng), d(rng), 1});
+            nrm.insert(nrm.end(), {d(rng), d(rng), d(rng)});
+            col.insert(col.end(), {c(rng), c(rng), c(rng), c(rng)});
+        }
+        VertexStream v;
+        v.vertex_count = 900;
+        v.position = AttributeArray::array(pos.data(), 4);
+        v.normal = AttributeArray::array(nrm.data(), 3);
+        v.color = AttributeArray::array(col.data(), 4);
+        RenderState summed = s;
+        summed.color_sum.enabled = true;
+        Framebuffer a(96, 80), b(96, 80);
+        for (Framebuffer* fb : {&a, &b}) {
+            fb->clear_color({0.1f, 0.2f, 0.3f, 1});
+            fb->clear_depth(1.0);
+        }
+        Renderer r(RendererOptions{1});
+        r.draw(s, PrimitiveType::Triangles, v, a);
+        r.draw(summed, PrimitiveType::Triangles, v, b);
+        int drawn = 0;
+        for (int y = 0; y < 80; ++y)
+            for (int x = 0; x < 96; ++x) {
+                ASSERT_EQ(a.pixel(x, y), b.pixel(x, y))
+                    << "round " << round << " at " << x << "," << y;
+                drawn += a.pixel(x, y) != Rgba8{26, 51, 77, 255};
+            }
+        EXPECT_GT(drawn, 2000);
+    }
 }
 
 } // namespace
