@@ -472,6 +472,34 @@ static void list_lit_frame(int size) {
     glCallList(lit_list);
 }
 
+/* --- small_draws: many small draws and nothing between them (per-draw costs) ------------------ */
+
+enum { SMALL_DRAWS = 20000 };
+
+static void small_draws_setup(int size) {
+    begin_view(size, 1);
+    glEnable(GL_DEPTH_TEST);
+}
+
+/* 20k glBegin/glEnd quads of a few pixels, each with its own colour, no state change: what a
+   GL 1.x program drawing many small objects pays per draw. */
+static void small_draws_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const int grid = 141;
+    const float cell = 2.0f / (float)grid;
+    for (int q = 0; q < SMALL_DRAWS; ++q) {
+        const float x = -1 + cell * (float)(q % grid), y = -1 + cell * (float)(q / grid);
+        glColor3f((float)(q % 7) / 6.0f, (float)(q % 11) / 10.0f, 0.5f);
+        glBegin(GL_QUADS);
+        glVertex2f(x, y);
+        glVertex2f(x + cell, y);
+        glVertex2f(x + cell, y + cell);
+        glVertex2f(x, y + cell);
+        glEnd();
+    }
+}
+
 /* --- state_changes: many small draws, each after a state change ------------------------------ */
 
 enum { STATE_QUADS = 20000 };
@@ -743,6 +771,8 @@ static const Workload workloads[] = {
     {"list_lit", "replaying a 200k-triangle lit display list", list_lit_setup, list_lit_frame, 0},
     {"state_changes", "20k small textured quads, each after a bind, enable or blend func",
      state_changes_setup, state_changes_frame, 0},
+    {"small_draws", "20k small glBegin/glEnd quads, no state change between them",
+     small_draws_setup, small_draws_frame, 0},
 };
 enum { WORKLOAD_COUNT = sizeof workloads / sizeof workloads[0] };
 

@@ -576,7 +576,7 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
     std::array<FastSampler::Prepared, kMaxTextureUnits> prepared{};
     for (int u = 0; u < units; ++u)
         prepared[static_cast<std::size_t>(u)] =
-            p.active[static_cast<std::size_t>(u)].sampler.prepared_state();
+            p.active[static_cast<std::size_t>(u)]->sampler.prepared_state();
     const RasterLayout& lay = ctx.raster;
     const int interp = lay.interp;
     const bool clamp_colors = !ctx.clamp_vertex_color && ctx.clamp_fragment_color;
@@ -626,7 +626,7 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                                : hn::And(hn::Gt(px, hn::Set(di, std::max(x, sp_row.x0) - 1)),
                                          hn::Lt(px, hn::Set(di, sp_row.x1)));
                 for (int u = 0; u < units; ++u) {
-                    const int a = p.active[static_cast<std::size_t>(u)].attr;
+                    const int a = p.active[static_cast<std::size_t>(u)]->attr;
                     const VF inv = hn::Div(hn::Set(df, 1.0f),
                                            Attribute(tri, interp, a + 3, gx, row.gy, row.rw));
                     const VF s = hn::Mul(Attribute(tri, interp, a, gx, row.gy, row.rw), inv);

@@ -3,6 +3,7 @@
 // outside); the tail vertices in the same arithmetic, scalar.
 #include "clipper.hpp"
 
+#include <algorithm>
 #include <bit>
 
 #undef HWY_TARGET_INCLUDE
@@ -16,10 +17,11 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 std::uint32_t scalar_code(const VertexBuffer& vb, const VertexLayout& L, std::size_t i) {
-    std::uint32_t c = 0;
-    for (int s = 0; s < L.count; ++s) // !isfinite: exponent bits all ones
-        if ((std::bit_cast<std::uint32_t>(vb.get(s, i)) & 0x7F800000u) == 0x7F800000u)
-            c = kNonFiniteCode;
+    // !isfinite: exponent bits all ones, in some slot (their largest exponent field).
+    std::uint32_t e = 0;
+    for (int s = 0; s < L.count; ++s)
+        e = std::max(e, std::bit_cast<std::uint32_t>(vb.get(s, i)) & 0x7F800000u);
+    std::uint32_t c = e == 0x7F800000u ? kNonFiniteCode : 0u;
     const float x = vb.get(0, i), y = vb.get(1, i), z = vb.get(2, i), w = vb.get(3, i);
     c |= !(w + x >= 0.0f) ? 1u : 0u;
     c |= !(w - x >= 0.0f) ? 2u : 0u;

@@ -96,7 +96,7 @@ void texture_stage(FragmentQuad& q, const DrawContext& ctx) {
     for (auto& lane : texels) // a disabled unit reads (0,0,0,0) (crossbar); only units
         for (int u = 0; u < p.unit_count; ++u) lane[u] = {0, 0, 0, 0}; // < unit_count are read
     for (int i = 0; i < p.active_count; ++i) {
-        const ActiveTexture& at = p.active[static_cast<std::size_t>(i)];
+        const ActiveTexture& at = *p.active[static_cast<std::size_t>(i)];
         Vec3 str[4];
         for (int l = 0; l < 4; ++l) {
             const float inv = 1.0f / q.attr[at.attr + 3][l];
@@ -328,7 +328,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     if (p.active_count > 0 && (!p.fast_env.prepared() || p.fast_env.count() != p.active_count))
         return c;
     for (int u = 0; u < p.active_count; ++u) {
-        const ActiveTexture& at = p.active[static_cast<std::size_t>(u)];
+        const ActiveTexture& at = *p.active[static_cast<std::size_t>(u)];
         if (!at.sampler.state_ready() || p.fast_env.unit(u).index != at.unit) return c;
         c.env[static_cast<std::size_t>(u)] = p.fast_env.unit(u);
         const FastSampler::Prepared sp = at.sampler.prepared_state();
@@ -403,9 +403,9 @@ FragmentProgram make_fragment_program(const RenderState& state, const StateKey& 
     for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
         if (!state.samples_texture(u) || raster.tex[u] < 0) continue;
         const Texture* t = f.textures[u].texture.get();
-        p.active[static_cast<std::size_t>(p.active_count++)] = {
-            t, static_cast<int>(u), raster.tex[u], f.textures[u].lod_bias,
-            FastSampler(*t, f.textures[u].lod_bias)};
+        p.active[static_cast<std::size_t>(p.active_count++)].emplace(
+            ActiveTexture{t, static_cast<int>(u), raster.tex[u], f.textures[u].lod_bias,
+                          FastSampler(*t, f.textures[u].lod_bias)});
         p.unit_count = static_cast<int>(u) + 1;
     }
     try {

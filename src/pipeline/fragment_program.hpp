@@ -19,6 +19,7 @@
 #include "pipeline/texture/fast_sampler.hpp"
 
 #include <array>
+#include <optional>
 
 namespace candela::pipeline {
 
@@ -60,7 +61,8 @@ inline constexpr int kMaxFragmentStages = 11; // 9 at most with the occlusion co
 struct FragmentProgram {
     // Texturing.
     int active_count = 0; // enabled units, in unit order
-    std::array<ActiveTexture, kMaxTextureUnits> active{};
+    // Only the first active_count are made: a draw without texturing builds no sampler.
+    std::array<std::optional<ActiveTexture>, kMaxTextureUnits> active{};
     int unit_count = 0; // the environment chain runs over units [0, unit_count)
     std::array<ResolvedTexUnit, kMaxTextureUnits> units{};
     FastTexEnv fast_env; // texturing fast path: the chain specialized (apply_texture_env if not)

@@ -261,20 +261,31 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
         // With on_tile_row (progress): one row of tiles per run, reported after each.
         const std::size_t per_run =
             impl_->on_tile_row ? static_cast<std::size_t>(layout.tiles_x()) : layout.tile_count();
-        tile_samples.assign(layout.tile_count(), 0);
+        if (tile_samples.size() < layout.tile_count()) tile_samples.resize(layout.tile_count());
         std::vector<std::size_t>& busy = impl_->busy_tiles;
         const auto has_work = [&](std::size_t t) {
             for (const SetupPart& part : setup_parts)
                 if (!part.bins.bin(t).empty()) return true;
             return false;
         };
+        const auto outside = [&](std::size_t t) {
+            return clip_rect(layout.rect(t), ctx.bounds).empty();
+        };
         for (std::size_t first = 0; first < layout.tile_count(); first += per_run) {
             // Only tiles with work are handed out: a draw that touches one tile (most small
-            // draws) runs on the calling thread without waking the others.
+            // draws) runs on the calling thread without waking the others. They are the bins'
+            // touched tiles (ascending, once each), so a draw costs nothing per empty tile.
             busy.clear();
-            for (std::size_t t = first; t < std::min(first + per_run, layout.tile_count()); ++t)
-                if (has_work(t) && !clip_rect(layout.rect(t), ctx.bounds).empty())
-                    busy.push_back(t);
+            if (per_run == layout.tile_count()) {
+                for (const SetupPart& part : setup_parts)
+                    busy.insert(busy.end(), part.bins.touched().begin(), part.bins.touched().end());
+                std::sort(busy.begin(), busy.end());
+                busy.erase(std::unique(busy.begin(), busy.end()), busy.end());
+                std::erase_if(busy, outside);
+            } else {
+                for (std::size_t t = first; t < std::min(first + per_run, layout.tile_count()); ++t)
+                    if (has_work(t) && !outside(t)) busy.push_back(t);
+            }
             // Tiles keep their worker from draw to draw (vertical strips of the screen), so a
             // tile's pixels stay in one core's caches; a worker done with its strip takes
             // tiles from the far end of another's. Strips also keep the tiles drawn at the same
@@ -329,10 +340,10 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                 for (std::size_t i = 0; i < busy.size(); ++i) draw_tile(i, 0);
             else
                 impl_->pool.run_owned(parts, draw_tile);
+            for (const std::size_t t : busy) impl_->samples_passed += tile_samples[t]; // summed
             if (impl_->on_tile_row)
                 impl_->on_tile_row(static_cast<int>(first / per_run) + 1, layout.tiles_y());
         }
-        for (const std::uint64_t n : tile_samples) impl_->samples_passed += n; // per tile, summed
         for (SetupPart& part : setup_parts) {
             part.batch.clear();
             part.bins.clear();

@@ -8,6 +8,7 @@
 #include "setup.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace candela::pipeline {
@@ -37,15 +38,24 @@ struct PrimitiveBatch {
 class TileBins {
   public:
     void reset(int width, int height) {
-        tiles_x_ = (width + kTileSize - 1) / kTileSize;
-        tiles_y_ = (height + kTileSize - 1) / kTileSize;
-        bins_.resize(static_cast<std::size_t>(tiles_x_ * tiles_y_));
+        const int tx = (width + kTileSize - 1) / kTileSize;
+        const int ty = (height + kTileSize - 1) / kTileSize;
+        if (tx != tiles_x_ || ty != tiles_y_) { // another grid: every bin starts empty
+            tiles_x_ = tx, tiles_y_ = ty;
+            bins_.resize(static_cast<std::size_t>(tiles_x_ * tiles_y_));
+            for (auto& b : bins_) b.clear();
+            touched_.clear();
+        }
         clear();
     }
+    /// Empties the bins that hold something: a draw's cost does not grow with the tile count.
     void clear() {
-        for (auto& b : bins_) b.clear();
+        for (const std::uint32_t t : touched_) bins_[t].clear();
+        touched_.clear();
         box_area_ = 0;
     }
+    /// The tiles whose bins are not empty, in the order they first received a primitive.
+    std::span<const std::uint32_t> touched() const { return touched_; }
     /// The summed bounding-box area of the primitives binned since clear(): an upper bound of
     /// the pixels they cover, which tells whether the work is worth other threads.
     std::uint64_t box_area() const { return box_area_; }
@@ -55,8 +65,12 @@ class TileBins {
         const std::uint32_t entry =
             static_cast<std::uint32_t>(kind) << 30 | static_cast<std::uint32_t>(index);
         for (int ty = box.y0 / kTileSize; ty <= (box.y1 - 1) / kTileSize; ++ty)
-            for (int tx = box.x0 / kTileSize; tx <= (box.x1 - 1) / kTileSize; ++tx)
-                bins_[static_cast<std::size_t>(ty * tiles_x_ + tx)].push_back(entry);
+            for (int tx = box.x0 / kTileSize; tx <= (box.x1 - 1) / kTileSize; ++tx) {
+                const auto t = static_cast<std::uint32_t>(ty * tiles_x_ + tx);
+                std::vector<std::uint32_t>& b = bins_[t];
+                if (b.empty()) touched_.push_back(t);
+                b.push_back(entry);
+            }
     }
     int tiles_x() const { return tiles_x_; }
     int tiles_y() const { return tiles_y_; }
@@ -70,6 +84,7 @@ class TileBins {
   private:
     int tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::vector<std::uint32_t>> bins_;
+    std::vector<std::uint32_t> touched_;
     std::uint64_t box_area_ = 0;
 };
 
