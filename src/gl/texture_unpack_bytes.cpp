@@ -9,6 +9,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace candela::gl {
 
 namespace {
@@ -38,6 +42,23 @@ std::array<int, 4> rgba_sources(GLenum format) {
     default: // GL_RGBA
         return {0, 1, 2, 3};
     }
+}
+
+// Images of at least this many stored bytes are written with streaming stores.
+constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
+
+// One stored texel, with a non-temporal store where SSE has one (texels are 16-byte aligned).
+inline void store_texel(Rgba* dst, float r, float g, float b, float a) {
+#if defined(__SSE2__)
+    _mm_stream_ps(reinterpret_cast<float*>(dst), _mm_setr_ps(r, g, b, a));
+#else
+    *dst = Rgba{r, g, b, a};
+#endif
+}
+inline void finish_streaming() {
+#if defined(__SSE2__)
+    _mm_sfence(); // the streamed texels are ordered before what the caller writes next
+#endif
 }
 
 } // namespace
@@ -72,6 +93,23 @@ void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int heigh
     const auto* base =
         static_cast<const std::uint8_t*>(pixels) + modes.start_offset(width, group, 1);
     Rgba* dst = out.data();
+    const bool every_byte = std::all_of(byte.begin(), byte.end(), [](int k) { return k >= 0; });
+    const bool aligned = reinterpret_cast<std::uintptr_t>(out.data()) % 16 == 0;
+    if (every_byte && aligned && out.size() * sizeof(Rgba) >= kStreamingBytes) {
+        // A large image every channel of which comes from a byte: no branch a channel, and
+        // the texels streamed to memory (they could not stay in the caches anyway, and a
+        // streaming store does not read the line it writes first).
+        const auto b0 = static_cast<std::size_t>(byte[0]), b1 = static_cast<std::size_t>(byte[1]);
+        const auto b2 = static_cast<std::size_t>(byte[2]), b3 = static_cast<std::size_t>(byte[3]);
+        for (int j = 0; j < height; ++j) {
+            const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
+            for (int i = 0; i < width; ++i, p += group, ++dst)
+                store_texel(dst, convert.from_unorm8(0, p[b0]), convert.from_unorm8(1, p[b1]),
+                            convert.from_unorm8(2, p[b2]), convert.from_unorm8(3, p[b3]));
+        }
+        finish_streaming();
+        return;
+    }
     for (int j = 0; j < height; ++j) {
         const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
         for (int i = 0; i < width; ++i, p += group, ++dst) {

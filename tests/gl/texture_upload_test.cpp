@@ -63,6 +63,42 @@ TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
     EXPECT_EQ(taken, 600);
 }
 
+TEST(TextureUploadBytes, LargeImagesTakeTheStreamingPathWithTheSameTexels) {
+    // Images of 4 MiB of texels and more, every channel from a byte (RGBA, BGRA into 8- and
+    // 4-bit RGBA), are written with streaming stores; the texels are the reference's, into an
+    // aligned buffer and into one that is not (which takes the plain stores).
+    std::mt19937 rng(17);
+    const gl::PixelTransfer identity;
+    const gl::PixelMaps maps;
+    const int w = 700, h = 400; // 280000 texels, 4.5 MB stored
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>((w + 3) * (h + 2) * 4));
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+    for (const GLenum format : {GLenum{GL_RGBA}, GLenum{GL_BGRA}})
+        for (const TexelPrecision p : {TexelPrecision::Bits8, TexelPrecision::Bits4}) {
+            const TextureFormat tf{BaseFormat::Rgba, p};
+            gl::PixelStoreModes modes;
+            modes.row_length = w + 3;
+            modes.skip_rows = 2;
+            modes.skip_pixels = 1;
+            std::vector<Rgba> reference;
+            gl::unpack_texture_image(modes, identity, maps, w, h, format, GL_UNSIGNED_BYTE,
+                                     bytes.data(), reference);
+            for (Rgba& c : reference) c = convert_to_texel(tf, c);
+            for (const std::size_t offset : {std::size_t{0}, std::size_t{1}}) {
+                std::vector<float> storage(4 * (reference.size() + 2), -7.0f);
+                // Rgba is four floats: a span starting one float in is not 16-byte aligned.
+                auto* first = reinterpret_cast<Rgba*>(storage.data() + offset);
+                const std::span<Rgba> fast(first, reference.size());
+                gl::stored_texels_from_bytes(modes, w, h, format, bytes.data(), TexelConverter(tf),
+                                             fast);
+                ASSERT_EQ(
+                    std::memcmp(fast.data(), reference.data(), reference.size() * sizeof(Rgba)), 0)
+                    << "format 0x" << std::hex << format << " into " << texture_format_name(tf)
+                    << " offset " << offset;
+            }
+        }
+}
+
 TEST(TextureUploadBytes, DrawPixelsColoursAreUnpackImagesColours) {
     std::mt19937 rng(6);
     for (int trial = 0; trial < 300; ++trial) {
