@@ -112,6 +112,37 @@ TEST(Threads, LargeDrawsSetUpInParallelGiveTheSameImage) {
     EXPECT_GT(drawn, 25000);
 }
 
+// One renderer drawing into targets of other sizes in turn (its tile bins change grid and keep
+// only the list of tiles they touched): each image is the one a fresh renderer draws.
+TEST(Threads, ARendererMovingBetweenTargetSizesDrawsWhatAFreshOneDraws) {
+    Renderer shared(RendererOptions{2});
+    for (const auto& [w, h] :
+         {std::pair{200, 150}, std::pair{64, 64}, std::pair{130, 300}, std::pair{200, 150}}) {
+        Framebuffer a(w, h), b(w, h);
+        Renderer fresh(RendererOptions{2});
+        for (Renderer* r : {&shared, &fresh}) {
+            Framebuffer& fb = r == &shared ? a : b;
+            fb.clear_color({0.1f, 0.1f, 0.1f, 1});
+            fb.clear_depth(1.0);
+            RenderState s = window_state(w, h);
+            s.depth.test_enabled = true;
+            std::mt19937 rng(static_cast<unsigned>(w * h));
+            std::uniform_real_distribution<float> px(-10.0f, static_cast<float>(w + 10)),
+                py(-10.0f, static_cast<float>(h + 10)), z(-1, 1), c(0, 1);
+            for (int d = 0; d < 3; ++d) {
+                Mesh m;
+                for (int i = 0; i < 600 * (d + 1); ++i)
+                    m.vertex(px(rng), py(rng), z(rng), Rgba{c(rng), c(rng), c(rng), 1});
+                r->draw(s, d == 1 ? PrimitiveType::Lines : PrimitiveType::Triangles, m.stream(),
+                        fb);
+            }
+        }
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                ASSERT_EQ(a.pixel(x, y), b.pixel(x, y)) << w << "x" << h << " at " << x << "," << y;
+    }
+}
+
 // Progress (RendererOptions::on_tile_row): the tiles drawn a row at a time, reported after each
 // row, give the same image.
 TEST(Threads, TileRowProgressReportsEveryRowAndKeepsTheImage) {
