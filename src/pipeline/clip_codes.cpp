@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "pipeline/clip_codes.cpp"
@@ -48,22 +49,39 @@ void StoreClipCodes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, 
     const auto outside = [&](hn::Vec<decltype(df)> d, std::uint32_t bit) {
         return hn::IfThenZeroElse(hn::RebindMask(du, hn::Ge(d, zero)), hn::Set(du, bit));
     };
-    for (; i + lanes <= end; i += lanes) {
+    // The codes of `lanes` vertices whose slot s starts at row(s).
+    const auto codes_of = [&](auto row) {
         auto c = hn::Zero(du);
         for (int s = 0; s < L.count; ++s) {
-            const auto bits = hn::BitCast(du, hn::LoadU(df, vb.slot(s) + i));
+            const auto bits = hn::BitCast(du, hn::LoadU(df, row(s)));
             c = hn::Or(c, hn::IfThenElseZero(hn::Eq(hn::And(bits, exponent), exponent),
                                              hn::Set(du, kNonFiniteCode)));
         }
-        const auto x = hn::LoadU(df, vb.slot(0) + i), y = hn::LoadU(df, vb.slot(1) + i);
-        const auto z = hn::LoadU(df, vb.slot(2) + i), w = hn::LoadU(df, vb.slot(3) + i);
+        const auto x = hn::LoadU(df, row(0)), y = hn::LoadU(df, row(1));
+        const auto z = hn::LoadU(df, row(2)), w = hn::LoadU(df, row(3));
         c = hn::Or(c, hn::Or(outside(hn::Add(w, x), 1u), outside(hn::Sub(w, x), 2u)));
         c = hn::Or(c, hn::Or(outside(hn::Add(w, y), 4u), outside(hn::Sub(w, y), 8u)));
         c = hn::Or(c, hn::Or(outside(hn::Add(w, z), 16u), outside(hn::Sub(w, z), 32u)));
         for (int p = 0; p < L.user_planes; ++p)
-            c = hn::Or(c, outside(hn::LoadU(df, vb.slot(L.clip_dist + p) + i),
-                                  1u << (kFrustumPlanes + p)));
-        hn::StoreU(c, du, code + i);
+            c = hn::Or(c, outside(hn::LoadU(df, row(L.clip_dist + p)), 1u << (kFrustumPlanes + p)));
+        return c;
+    };
+    for (; i + lanes <= end; i += lanes)
+        hn::StoreU(codes_of([&](int s) { return vb.slot(s) + i; }), du, code + i);
+    if (i < end) {
+        // The last few vertices (a small draw has only these): copied into a vector's worth
+        // of every slot, zeros after them, so no load reaches past what this call owns.
+        constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+        alignas(64) float rows[kMaxSlots][kMaxLanes]; // only the layout's slots are read
+        const std::size_t r = end - i;
+        for (int s = 0; s < L.count; ++s) {
+            std::memcpy(rows[s], vb.slot(s) + i, r * sizeof(float));
+            std::fill(rows[s] + r, rows[s] + lanes, 0.0f);
+        }
+        alignas(64) std::uint32_t out[kMaxLanes];
+        hn::StoreU(codes_of([&](int s) { return &rows[s][0]; }), du, out);
+        std::memcpy(code + i, out, r * sizeof(std::uint32_t));
+        i = end;
     }
 #endif
     for (; i < end; ++i) code[i] = scalar_code(vb, L, i);

@@ -202,7 +202,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     // Vertex stage over every array vertex, in batches spread over the workers.
     VertexBuffer& vb = impl_->vertices;
     vb.reset(stream.vertex_count, layouts.vertex.count);
-    const VertexTransforms transforms = make_vertex_transforms(state);
+    const VertexTransforms transforms = make_vertex_transforms(state, key.normals);
     const bool index_target = target.index_mode();
     const VertexStageInput vin{state,       key,    layouts.vertex,
                                transforms,  stream, index_target ? target.index_bits() : 0,

@@ -87,17 +87,18 @@ LightingAt lighting_at(const VertexStream& s, const PreparedLighting* base, std:
 
 } // namespace
 
-VertexTransforms make_vertex_transforms(const RenderState& state) {
+VertexTransforms make_vertex_transforms(const RenderState& state, bool normals) {
     VertexTransforms t;
     t.modelview = state.transform.modelview;
     t.projection = state.transform.projection;
+    t.texture = state.transform.texture;
+    if (!normals) return t; // normal = identity, rescale = 1: unread
     t.normal = normal_matrix(t.modelview);
     // Rescale factor: 1 / length of the third row of the inverse modelview's upper 3x3, which
     // is the third column of the normal matrix.
     const float l = std::sqrt(t.normal(0, 2) * t.normal(0, 2) + t.normal(1, 2) * t.normal(1, 2) +
                               t.normal(2, 2) * t.normal(2, 2));
     t.rescale = l > 0.0f ? 1.0f / l : 0.0f;
-    t.texture = state.transform.texture;
     return t;
 }
 

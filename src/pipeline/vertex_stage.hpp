@@ -17,7 +17,9 @@ struct VertexTransforms {
     float rescale = 1.0f; // RESCALE_NORMAL factor (spec 2.11.3)
     std::array<Mat4, kMaxTextureUnits> texture;
 };
-VertexTransforms make_vertex_transforms(const RenderState& state);
+/// `normals`: whether the draw transforms normals (StateKey::normals); without them the normal
+/// matrix (an inverse) and the rescale factor are not computed and stay identity and 1.
+VertexTransforms make_vertex_transforms(const RenderState& state, bool normals = true);
 
 struct VertexStageInput {
     const RenderState& state;
