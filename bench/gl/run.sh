@@ -18,20 +18,31 @@ fi
 args=("$@")
 # Workload names among the arguments (not options or their values) select the table's rows.
 only=""
+opts=()
 for ((i = 0; i < ${#args[@]}; i++)); do
   case ${args[i]} in
-  --size | --seconds) i=$((i + 1)) ;;
+  --size | --seconds)
+    opts+=("${args[i]}" "${args[i + 1]:-}")
+    i=$((i + 1))
+    ;;
   *) only+="${only:+|}${args[i]}" ;;
   esac
 done
+mapfile -t names < <("$dir/gl_workloads_candela" --list | grep -E "^(${only:-.*}) " | awk '{print $1}')
 declare -A ms frags
+# Each workload in a process of its own, as a program runs: Mesa keeps state across contexts in
+# one process (llvmpipe's per-draw costs fall by 3x after another workload has run), so one
+# process for all would make the rows depend on their order.
 run() { # label, then env assignments and the program
   local label=$1
   shift
-  while read -r name frames per_frame _checksum fragments; do
-    ms["$label,$name"]=$per_frame
-    frags["$label,$name"]=${fragments:-0}
-  done < <(env "$@" "${args[@]}")
+  local name frames per_frame _checksum fragments workload
+  for workload in "${names[@]}"; do
+    while read -r name frames per_frame _checksum fragments; do
+      ms["$label,$name"]=$per_frame
+      frags["$label,$name"]=${fragments:-0}
+    done < <(env "$@" "${opts[@]}" "$workload")
+  done
 }
 run "Candela 1t" CANDELA_THREADS=1 "$dir/gl_workloads_candela"
 run "Candela 2t" CANDELA_THREADS=2 "$dir/gl_workloads_candela"
