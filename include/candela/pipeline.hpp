@@ -10,6 +10,7 @@
 #include "candela/render_state.hpp"
 #include "candela/vertex_stream.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -45,6 +46,10 @@ class Renderer {
     Renderer& operator=(const Renderer&) = delete;
 
     int thread_count() const;
+    /// Runs job(i) for every i in [0, count) on the renderer's threads (the calling one
+    /// included), returning when all are done; for work outside a draw that splits into
+    /// independent items (mipmap levels by bands of rows). A job's exception is rethrown.
+    void parallel_for(std::size_t count, const std::function<void(std::size_t)>& job);
     /// ARB_occlusion_query: how many fragments of the draws made with state.count_samples
     /// passed the depth and stencil tests (draw and draw_pixels), since the renderer was made.
     /// Counted per tile and summed, so it does not depend on the thread count.

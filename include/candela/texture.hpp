@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -201,6 +202,11 @@ struct SamplerParams {
     CompareFunc compare_func = CompareFunc::LessEqual; ///< TEXTURE_COMPARE_FUNC
 };
 
+/// Runs job(i) for every i in [0, count), in any order, possibly on several threads at once (the
+/// GL layer passes the renderer's); empty: one after another on the calling thread.
+using ParallelFor =
+    std::function<void(std::size_t count, const std::function<void(std::size_t)>& job)>;
+
 class Texture {
   public:
     static constexpr int kMaxLevels = 16; ///< levels 0..15: sizes up to 2^15
@@ -250,7 +256,7 @@ class Texture {
     void generate_mipmaps();
     /// The same for one face (GENERATE_MIPMAP as each cube face is loaded, as Mesa does; a
     /// texture other than a cube map has only PositiveX). Throws when that face's base is empty.
-    void generate_mipmaps(CubeFace face);
+    void generate_mipmaps(CubeFace face, const ParallelFor& parallel = {});
     /// The same for one face after a change to its base texels [x0, x1) x [y0, y1): each level
     /// recomputes only the texels whose 2x2 box reaches the changed ones, with the same values
     /// generate_mipmaps gives. Images with a border, 3D images and levels not made by
@@ -258,7 +264,7 @@ class Texture {
     void generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1);
 
   private:
-    void derive_levels(CubeFace face);
+    void derive_levels(CubeFace face, const ParallelFor& parallel = {});
     std::vector<TextureImage>& levels(CubeFace face);
     void update();
 

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 
 using namespace candela;
 using namespace candela::gl;
@@ -213,7 +214,10 @@ void set_level_format(Context& ctx, ImageTarget it, GLint level, GLint ifmt) {
     // to derive. A cube map derives the face just loaded: the others may not be loaded yet.
     if (obj.generate_mipmap && level == obj.texture->params().base_level &&
         !obj.texture->image(level, it.face).empty())
-        obj.texture->generate_mipmaps(it.face);
+        obj.texture->generate_mipmaps(
+            it.face, [&ctx](std::size_t n, const std::function<void(std::size_t)>& job) {
+                ctx.renderer().parallel_for(n, job);
+            });
 }
 
 void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureImage image) {

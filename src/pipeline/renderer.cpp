@@ -75,6 +75,10 @@ int Renderer::thread_count() const {
     return impl_->pool.size();
 }
 
+void Renderer::parallel_for(std::size_t count, const std::function<void(std::size_t)>& job) {
+    impl_->pool.run(count, [&](std::size_t i, int) { job(i); });
+}
+
 std::uint64_t Renderer::samples_passed() const {
     return impl_->samples_passed;
 }

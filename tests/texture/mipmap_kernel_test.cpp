@@ -11,8 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
+#include <functional>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace candela {
@@ -92,6 +95,43 @@ TEST(MipmapKernel, AChainGeneratedInPlaceEqualsOneGeneratedAfresh) {
                             << "level " << level << " at " << i << "," << j;
             }
         }
+    }
+}
+
+TEST(MipmapKernel, AChainBoxedInParallelBandsEqualsTheSerialOne) {
+    // Large levels are boxed by bands of rows on the ParallelFor the GL layer passes (the
+    // renderer's threads): every job on a thread of its own, the last band first, must give the
+    // serial chain's texels.
+    std::mt19937 rng(4242);
+    const TextureFormat f{BaseFormat::Rgba, TexelPrecision::Bits8};
+    const int w = 700, h = 520; // level 1 is 350 x 260, over the parallel threshold
+    const auto texels = random_texels(rng, f, static_cast<std::size_t>(w * h));
+    std::atomic<int> jobs{0};
+    const ParallelFor threads = [&](std::size_t n, const std::function<void(std::size_t)>& job) {
+        std::vector<std::thread> pool;
+        for (std::size_t i = n; i-- > 0;) pool.emplace_back([&job, i] { job(i); });
+        for (std::thread& t : pool) t.join();
+        jobs += static_cast<int>(n);
+    };
+    Texture serial(TextureTarget::Texture2D), parallel(TextureTarget::Texture2D);
+    const auto before = random_texels(rng, f, static_cast<std::size_t>(w * h));
+    for (Texture* t : {&serial, &parallel}) {
+        t->set_image(0, TextureImage(w, h, f, before));
+        t->generate_mipmaps(); // levels of this shape exist: the next chain is boxed in place
+        t->set_image(0, TextureImage(w, h, f, texels));
+    }
+    serial.generate_mipmaps(CubeFace::PositiveX);
+    parallel.generate_mipmaps(CubeFace::PositiveX, threads);
+    EXPECT_GT(jobs.load(), 0);
+    for (int level = 1; level <= serial.max_level_used(); ++level) {
+        const TextureImage& x = parallel.image(level);
+        const TextureImage& y = serial.image(level);
+        for (int j = 0; j < y.height(); ++j)
+            for (int i = 0; i < y.width(); ++i)
+                ASSERT_EQ(
+                    std::memcmp(&x.texel_unchecked(i, j), &y.texel_unchecked(i, j), sizeof(Rgba)),
+                    0)
+                    << "level " << level << " at " << i << "," << j;
     }
 }
 

@@ -321,12 +321,23 @@ void box_row(const TextureImage& src, int j, int x0, int x1, Rgba* out) {
     for (int i = x0; i < x1; ++i) out[i - x0] = convert(box_2x2(src, i, j));
 }
 
-// The whole level below a 2D (or 1D) image into `out` (w * h texels, row-major).
-void box_level_2d(const TextureImage& src, std::span<Rgba> out) {
+constexpr std::size_t kParallelLevelTexels = 1 << 16; // smaller levels: one thread
+constexpr int kBandRows = 16;
+
+// The whole level below a 2D (or 1D) image into `out` (w * h texels, row-major); bands of rows
+// on `parallel`'s threads for large levels (every row is computed on its own).
+void box_level_2d(const TextureImage& src, std::span<Rgba> out, const ParallelFor& parallel = {}) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
-    for (int j = 0; j < h; ++j)
-        box_row(src, j, 0, w,
-                out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(w));
+    const auto rows = [&](int j0, int j1) {
+        for (int j = j0; j < j1; ++j)
+            box_row(src, j, 0, w,
+                    out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(w));
+    };
+    if (!parallel || out.size() < kParallelLevelTexels) return rows(0, h);
+    parallel(static_cast<std::size_t>((h + kBandRows - 1) / kBandRows), [&](std::size_t band) {
+        const int j0 = static_cast<int>(band) * kBandRows;
+        rows(j0, std::min(h, j0 + kBandRows));
+    });
 }
 
 TextureImage half_size_2d(const TextureImage& src) {
@@ -414,15 +425,15 @@ void Texture::generate_mipmaps() {
     update();
 }
 
-void Texture::generate_mipmaps(CubeFace face) {
+void Texture::generate_mipmaps(CubeFace face, const ParallelFor& parallel) {
     if (image(params_.base_level, face).empty())
         throw std::logic_error("Texture::generate_mipmaps: face " +
                                std::to_string(static_cast<int>(face)) + " has no level_base image");
-    derive_levels(face);
+    derive_levels(face, parallel);
     update();
 }
 
-void Texture::derive_levels(CubeFace face) {
+void Texture::derive_levels(CubeFace face, const ParallelFor& parallel) {
     const int b = params_.base_level;
     auto& lv = levels(face);
     const TextureImage& base = lv[static_cast<std::size_t>(b)];
@@ -439,7 +450,7 @@ void Texture::derive_levels(CubeFace face) {
         // lies: no allocation, no fresh pages to fault in.
         if (src.border() == 0 && src.depth() == 1 && dst.width() == w && dst.height() == h &&
             dst.depth() == 1 && dst.border() == 0 && dst.format() == src.format())
-            box_level_2d(src, dst.stored_texels());
+            box_level_2d(src, dst.stored_texels(), parallel);
         else
             dst = half_size(src, dims);
         generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(k)] = true;
