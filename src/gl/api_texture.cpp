@@ -205,6 +205,14 @@ TextureImage make_image(TextureTarget t, ImageSize s, GLint border, TextureForma
     return TextureImage::with_border(target_dims(t), s.w, s.h, s.d, f, texels);
 }
 
+/// Large texture work (conversions, mipmap levels) by bands on the renderer's threads.
+ParallelFor renderer_threads(Context& ctx) {
+    if (ctx.renderer().thread_count() < 2) return {}; // one thread: no bands to hand out
+    return [&ctx](std::size_t n, const std::function<void(std::size_t)>& job) {
+        ctx.renderer().parallel_for(n, job);
+    };
+}
+
 /// What follows a level's new texels: its internal format, and GENERATE_MIPMAP's levels.
 void set_level_format(Context& ctx, ImageTarget it, GLint level, GLint ifmt) {
     TextureObject& obj = bound_object(ctx, it.target);
@@ -214,10 +222,7 @@ void set_level_format(Context& ctx, ImageTarget it, GLint level, GLint ifmt) {
     // to derive. A cube map derives the face just loaded: the others may not be loaded yet.
     if (obj.generate_mipmap && level == obj.texture->params().base_level &&
         !obj.texture->image(level, it.face).empty())
-        obj.texture->generate_mipmaps(
-            it.face, [&ctx](std::size_t n, const std::function<void(std::size_t)>& job) {
-                ctx.renderer().parallel_for(n, job);
-            });
+        obj.texture->generate_mipmaps(it.face, renderer_threads(ctx));
 }
 
 void set_level(Context& ctx, ImageTarget it, GLint level, GLint ifmt, TextureImage image) {
@@ -343,11 +348,13 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
                 // The same shape again (a streamed image): straight into the storage it has,
                 // which spares a copy and the allocator's fresh pages.
                 stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert,
-                                         obj.texture->overwrite_stored(level, it->face));
+                                         obj.texture->overwrite_stored(level, it->face),
+                                         renderer_threads(*ctx));
                 set_level_format(*ctx, *it, level, ifmt);
             } else {
                 texels.resize(static_cast<std::size_t>(s.w) * static_cast<std::size_t>(s.h));
-                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, texels);
+                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, texels,
+                                         renderer_threads(*ctx));
                 set_level(
                     *ctx, *it, level, ifmt,
                     TextureImage::from_stored(border_dims, s.w, s.h, s.d, *tf, std::move(texels)));

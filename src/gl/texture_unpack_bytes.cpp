@@ -46,6 +46,8 @@ std::array<int, 4> rgba_sources(GLenum format) {
 
 // Images of at least this many stored bytes are written with streaming stores.
 constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
+// Images of at least this many texels are converted by bands on several threads.
+constexpr std::size_t kParallelTexels = std::size_t{1} << 18;
 
 // One stored texel, with a non-temporal store where SSE has one (texels are 16-byte aligned).
 inline void store_texel(Rgba* dst, float r, float g, float b, float a) {
@@ -72,7 +74,7 @@ bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
 
 void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
                               const void* pixels, const TexelConverter& convert,
-                              std::span<Rgba> out) {
+                              std::span<Rgba> out, const ParallelFor& parallel) {
     if (!pixels) { // the reference unpacks transparent black
         std::fill(out.begin(), out.end(), convert(Rgba{0, 0, 0, 0}));
         return;
@@ -92,36 +94,54 @@ void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int heigh
     const std::size_t stride = modes.row_stride(width, group, 1);
     const auto* base =
         static_cast<const std::uint8_t*>(pixels) + modes.start_offset(width, group, 1);
-    Rgba* dst = out.data();
     const bool every_byte = std::all_of(byte.begin(), byte.end(), [](int k) { return k >= 0; });
     const bool aligned = reinterpret_cast<std::uintptr_t>(out.data()) % 16 == 0;
-    if (every_byte && aligned && out.size() * sizeof(Rgba) >= kStreamingBytes) {
-        // A large image every channel of which comes from a byte: no branch a channel, and
-        // the texels streamed to memory (they could not stay in the caches anyway, and a
-        // streaming store does not read the line it writes first).
-        const auto b0 = static_cast<std::size_t>(byte[0]), b1 = static_cast<std::size_t>(byte[1]);
-        const auto b2 = static_cast<std::size_t>(byte[2]), b3 = static_cast<std::size_t>(byte[3]);
-        for (int j = 0; j < height; ++j) {
+    // A large image every channel of which comes from a byte: no branch a channel, and the
+    // texels streamed to memory (they could not stay in the caches anyway, and a streaming
+    // store does not read the line it writes first).
+    const bool stream = every_byte && aligned && out.size() * sizeof(Rgba) >= kStreamingBytes;
+    const auto b0 = static_cast<std::size_t>(std::max(byte[0], 0));
+    const auto b1 = static_cast<std::size_t>(std::max(byte[1], 0));
+    const auto b2 = static_cast<std::size_t>(std::max(byte[2], 0));
+    const auto b3 = static_cast<std::size_t>(std::max(byte[3], 0));
+    // The rows' loops take everything they read as values: stores through `dst` could alias
+    // anything reached through a capture by reference, which would be reloaded every texel.
+    const auto streamed_rows = [out, base, stride, group, width, b0, b1, b2, b3, &convert](int j0,
+                                                                                           int j1) {
+        const TexelConverter& c = convert;
+        Rgba* dst = out.data() + static_cast<std::size_t>(j0) * static_cast<std::size_t>(width);
+        for (int j = j0; j < j1; ++j) {
             const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
             for (int i = 0; i < width; ++i, p += group, ++dst)
-                store_texel(dst, convert.from_unorm8(0, p[b0]), convert.from_unorm8(1, p[b1]),
-                            convert.from_unorm8(2, p[b2]), convert.from_unorm8(3, p[b3]));
+                store_texel(dst, c.from_unorm8(0, p[b0]), c.from_unorm8(1, p[b1]),
+                            c.from_unorm8(2, p[b2]), c.from_unorm8(3, p[b3]));
         }
         finish_streaming();
-        return;
-    }
-    for (int j = 0; j < height; ++j) {
-        const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
-        for (int i = 0; i < width; ++i, p += group, ++dst) {
-            float v[4];
-            for (int t = 0; t < 4; ++t) {
-                const int k = byte[static_cast<std::size_t>(t)];
-                v[t] =
-                    k >= 0 ? convert.from_unorm8(t, p[k]) : constant[static_cast<std::size_t>(t)];
+    };
+    const auto plain_rows = [out, base, stride, group, width, byte, constant, &convert](int j0,
+                                                                                        int j1) {
+        Rgba* dst = out.data() + static_cast<std::size_t>(j0) * static_cast<std::size_t>(width);
+        for (int j = j0; j < j1; ++j) {
+            const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
+            for (int i = 0; i < width; ++i, p += group, ++dst) {
+                float v[4];
+                for (int t = 0; t < 4; ++t) {
+                    const int k = byte[static_cast<std::size_t>(t)];
+                    v[t] = k >= 0 ? convert.from_unorm8(t, p[k])
+                                  : constant[static_cast<std::size_t>(t)];
+                }
+                *dst = Rgba{v[0], v[1], v[2], v[3]};
             }
-            *dst = Rgba{v[0], v[1], v[2], v[3]};
         }
-    }
+    };
+    const auto rows = [&](int j0, int j1) { stream ? streamed_rows(j0, j1) : plain_rows(j0, j1); };
+    // Large images by bands of rows on `parallel`'s threads: every row is its own.
+    if (!parallel || out.size() < kParallelTexels) return rows(0, height);
+    const int band_rows = std::max(1, static_cast<int>(kParallelTexels) / std::max(width, 1));
+    parallel(static_cast<std::size_t>((height + band_rows - 1) / band_rows), [&](std::size_t b) {
+        const int j0 = static_cast<int>(b) * band_rows;
+        rows(j0, std::min(height, j0 + band_rows));
+    });
 }
 
 void unpacked_colors_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,

@@ -6,6 +6,7 @@
 // tests/gl/texture_upload_test.cpp compares them.
 
 #include "candela/texel_converter.hpp"
+#include "candela/texture.hpp"
 #include "gl/pixel_state.hpp"
 #include "gl/pixel_store.hpp"
 
@@ -22,10 +23,11 @@ bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
                       const PixelTransfer& transfer);
 
 /// The width x height image (rows bottom-up) as stored texels of the converter's format, into
-/// `out` (width * height of them). Only for what takes_bytes_path accepts.
+/// `out` (width * height of them). Only for what takes_bytes_path accepts. Large images are
+/// converted by bands of rows on `parallel` (the renderer's threads) when one is given.
 void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
                               const void* pixels, const TexelConverter& convert,
-                              std::span<Rgba> out);
+                              std::span<Rgba> out, const ParallelFor& parallel = {});
 
 /// The same image unpacked only (spec 3.6.4's colours before any conversion: what unpack_image
 /// gives), for glDrawPixels: the byte path with a converter that keeps every value (RGBA32F).

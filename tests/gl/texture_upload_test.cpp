@@ -8,7 +8,9 @@
 #include "gl_fixture.hpp"
 
 #include <cstring>
+#include <functional>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace candela::test {
@@ -66,7 +68,8 @@ TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
 TEST(TextureUploadBytes, LargeImagesTakeTheStreamingPathWithTheSameTexels) {
     // Images of 4 MiB of texels and more, every channel from a byte (RGBA, BGRA into 8- and
     // 4-bit RGBA), are written with streaming stores; the texels are the reference's, into an
-    // aligned buffer and into one that is not (which takes the plain stores).
+    // aligned buffer and into one that is not (which takes the plain stores), whole and by
+    // bands of rows on several threads.
     std::mt19937 rng(17);
     const gl::PixelTransfer identity;
     const gl::PixelMaps maps;
@@ -84,17 +87,26 @@ TEST(TextureUploadBytes, LargeImagesTakeTheStreamingPathWithTheSameTexels) {
             gl::unpack_texture_image(modes, identity, maps, w, h, format, GL_UNSIGNED_BYTE,
                                      bytes.data(), reference);
             for (Rgba& c : reference) c = convert_to_texel(tf, c);
-            for (const std::size_t offset : {std::size_t{0}, std::size_t{1}}) {
+            // Also converted by bands of rows, every band on a thread of its own, last first.
+            const ParallelFor threads = [](std::size_t n,
+                                           const std::function<void(std::size_t)>& job) {
+                std::vector<std::thread> pool;
+                for (std::size_t i = n; i-- > 0;) pool.emplace_back([&job, i] { job(i); });
+                for (std::thread& t : pool) t.join();
+            };
+            for (int run = 0; run < 4; ++run) {
+                const std::size_t offset = run % 2 == 0 ? 0 : 1;
+                const bool banded = run >= 2;
                 std::vector<float> storage(4 * (reference.size() + 2), -7.0f);
                 // Rgba is four floats: a span starting one float in is not 16-byte aligned.
                 auto* first = reinterpret_cast<Rgba*>(storage.data() + offset);
                 const std::span<Rgba> fast(first, reference.size());
                 gl::stored_texels_from_bytes(modes, w, h, format, bytes.data(), TexelConverter(tf),
-                                             fast);
+                                             fast, banded ? threads : ParallelFor{});
                 ASSERT_EQ(
                     std::memcmp(fast.data(), reference.data(), reference.size() * sizeof(Rgba)), 0)
                     << "format 0x" << std::hex << format << " into " << texture_format_name(tf)
-                    << " offset " << offset;
+                    << " offset " << offset << (banded ? " in bands" : "");
             }
         }
 }
