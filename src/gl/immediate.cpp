@@ -42,16 +42,13 @@ void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     // constant attribute still holds this vertex's value.
     const unsigned t = touched_;
     touched_ = 0;
-    const auto add = [&]<std::size_t bytes>(ImmediateAttribute& a, unsigned bit, const void* v) {
-        if ((t & bit) || a.varies()) a.add_given<bytes>(n, v);
-    };
-    add.operator()<sizeof(Vec4)>(color_, kColor, &c.color);
-    add.operator()<sizeof(Vec4)>(secondary_, kSecondaryColor, &c.secondary_color);
-    add.operator()<sizeof(Vec3)>(normal_, kNormal, &c.normal);
-    add.operator()<sizeof(float)>(fog_, kFogCoord, &c.fog_coord);
-    add.operator()<sizeof(float)>(index_, kIndex, &c.index);
+    color_.add_if_touched<sizeof(Vec4)>(t & kColor, n, &c.color);
+    secondary_.add_if_touched<sizeof(Vec4)>(t & kSecondaryColor, n, &c.secondary_color);
+    normal_.add_if_touched<sizeof(Vec3)>(t & kNormal, n, &c.normal);
+    fog_.add_if_touched<sizeof(float)>(t & kFogCoord, n, &c.fog_coord);
+    index_.add_if_touched<sizeof(float)>(t & kIndex, n, &c.index);
     for (std::size_t u = 0; u < tex_.size(); ++u)
-        add.operator()<sizeof(Vec4)>(tex_[u], kTexCoord0 << u, &c.tex_coord[u]);
+        tex_[u].add_if_touched<sizeof(Vec4)>(t & (kTexCoord0 << u), n, &c.tex_coord[u]);
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
 }
 

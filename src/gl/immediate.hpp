@@ -56,6 +56,12 @@ class ImmediateAttribute {
             std::memcpy(static_cast<void*>(&values_.emplace_back(fill_)), given, bytes);
         }
     }
+    /// add_given when a call touched the attribute since the previous vertex or it already
+    /// varies; otherwise the vertex has the value the attribute holds already.
+    template <std::size_t bytes>
+    void add_if_touched(bool touched, std::size_t vertex, const void* given) {
+        if (touched || varies_) add_given<bytes>(vertex, given);
+    }
     /// One value a vertex from now on, whatever the values: the `vertices` added so far as an
     /// array of the first value.
     void make_array(std::size_t vertices);

@@ -1,10 +1,9 @@
 // store_clip_codes (clipper.hpp) in SIMD (Highway, run-time dispatch): a lane a vertex, the
 // exponent test of every slot and plane_distance's sums compared with >= 0 as outcode does (NaN
-// outside); the tail vertices in the same arithmetic, scalar.
+// outside); the tail vertices from a padded copy of their slots.
 #include "clipper.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 
 #undef HWY_TARGET_INCLUDE
@@ -17,22 +16,12 @@ namespace candela::pipeline {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// The scalar target's codes: the reference itself, outcode and finite_vertex on the gathered
+// vertex.
 std::uint32_t scalar_code(const VertexBuffer& vb, const VertexLayout& L, std::size_t i) {
-    // !isfinite: exponent bits all ones, in some slot (their largest exponent field).
-    std::uint32_t e = 0;
-    for (int s = 0; s < L.count; ++s)
-        e = std::max(e, std::bit_cast<std::uint32_t>(vb.get(s, i)) & 0x7F800000u);
-    std::uint32_t c = e == 0x7F800000u ? kNonFiniteCode : 0u;
-    const float x = vb.get(0, i), y = vb.get(1, i), z = vb.get(2, i), w = vb.get(3, i);
-    c |= !(w + x >= 0.0f) ? 1u : 0u;
-    c |= !(w - x >= 0.0f) ? 2u : 0u;
-    c |= !(w + y >= 0.0f) ? 4u : 0u;
-    c |= !(w - y >= 0.0f) ? 8u : 0u;
-    c |= !(w + z >= 0.0f) ? 16u : 0u;
-    c |= !(w - z >= 0.0f) ? 32u : 0u;
-    for (int p = 0; p < L.user_planes; ++p)
-        if (!(vb.get(L.clip_dist + p, i) >= 0.0f)) c |= 1u << (kFrustumPlanes + p);
-    return c;
+    ClipVertex v;
+    for (int s = 0; s < L.count; ++s) v[static_cast<std::size_t>(s)] = vb.get(s, i);
+    return outcode(v.data(), L) | (finite_vertex(v.data(), L.count) ? 0u : kNonFiniteCode);
 }
 
 void StoreClipCodes(VertexBuffer& vb, const VertexLayout& L, std::size_t begin, std::size_t n) {

@@ -14,7 +14,10 @@ PrimitiveStage::PrimitiveStage(const RenderState& state, const VertexBuffer& ver
                                const ViewportTransform& viewport, PrimitiveBatch& batch,
                                TileBins& bins, FunctionRef<void()> flush)
     : state_(state), vb_(vertices), vl_(layouts.vertex), rl_(layouts.raster), ctx_(ctx),
-      vp_(viewport), batch_(batch), bins_(bins), flush_(flush), two_sided_(ctx.two_sided) {
+      vp_(viewport), batch_(batch), bins_(bins), flush_(flush), two_sided_(ctx.two_sided),
+      // Edges and vertices (polygon modes LINE and POINT) need the float window positions.
+      filled_(state.raster.front_mode == PolygonMode::Fill &&
+              state.raster.back_mode == PolygonMode::Fill) {
     const int bits = ctx.target && ctx.target->has_depth() ? ctx.target->config().depth_bits : 24;
     // The depth offset of one unit: 2 / (2^bits - 1), two codes of the depth buffer, which is
     // what Mesa's llvmpipe adds per unit (measured, docs/rasterization.md).
@@ -150,13 +153,10 @@ void PrimitiveStage::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
     if (!clip_coded_triangle(poly_, edges, ca | cb | cc, vl_, scratch_)) return;
     // Flat colours come from the original vertex; only flat attributes read it.
     if (rl_.flat > 0) gather(provoking, vp2_);
-    // Edges and vertices (polygon modes LINE and POINT) need the float window positions.
-    const bool filled = state_.raster.front_mode == PolygonMode::Fill &&
-                        state_.raster.back_mode == PolygonMode::Fill;
     const int n = poly_.count;
     for (int i = 0; i < n; ++i)
         if (!to_window(poly_.v[static_cast<std::size_t>(i)].data(), vp_,
-                       win_[static_cast<std::size_t>(i)], !filled))
+                       win_[static_cast<std::size_t>(i)], !filled_))
             return;
 
     // Facing and culling (facing.hpp): the same in rasterization and feedback.

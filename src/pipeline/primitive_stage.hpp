@@ -54,6 +54,7 @@ class PrimitiveStage {
     TileBins& bins_;
     FunctionRef<void()> flush_;
     bool two_sided_;
+    bool filled_; // both polygon modes FILL: triangles skip the float window positions
     // Rasterization controls: the stipple counter of the current line run, the depth offset
     // added to what emit_* sets up (a polygon's offset while its edges or vertices are drawn),
     // the depth buffer's minimum resolvable difference, the inverse projection (eye distance of

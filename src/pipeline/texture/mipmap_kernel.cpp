@@ -10,40 +10,34 @@
 #include <hwy/highway.h>
 
 #include <cstdint>
+#include <cstring>
+
+#include "candela/texture.hpp"
+#include "pipeline/span_simd-inl.h" // Unorm8: the span kernels' to_unorm8 of every lane
 
 HWY_BEFORE_NAMESPACE();
 namespace candela::mipmap_kernel {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The scalar form: box_2x2's mean, then unorm<8> of texture_format.cpp on each channel.
-float unorm8(float v) {
-    const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-    const auto code = static_cast<std::uint32_t>(static_cast<double>(c) * 255.0 + 0.5);
-    return static_cast<float>(code) / 255.0f;
-}
-
+// The scalar form, for the tail: box_2x2's mean, then the 8-bit format's own conversion.
 void scalar_texel(const float* a, const float* b, const float* c, const float* d, float* out) {
-    for (int k = 0; k < 4; ++k) out[k] = unorm8((a[k] + b[k] + c[k] + d[k]) * 0.25f);
+    static const TexelConvertFn convert =
+        texel_convert_function({BaseFormat::Rgba, TexelPrecision::Bits8});
+    const Rgba t =
+        convert({(a[0] + b[0] + c[0] + d[0]) * 0.25f, (a[1] + b[1] + c[1] + d[1]) * 0.25f,
+                 (a[2] + b[2] + c[2] + d[2]) * 0.25f, (a[3] + b[3] + c[3] + d[3]) * 0.25f});
+    std::memcpy(out, &t, sizeof t);
 }
 
 #if HWY_TARGET != HWY_SCALAR
-using DF = hn::ScalableTag<float>;
-using VF = hn::Vec<DF>;
-using DH = hn::Half<DF>;
-using DD = hn::Rebind<double, DH>;
-using DI = hn::RebindToSigned<DF>;
-using DIH = hn::Rebind<std::int32_t, DD>;
+using pipeline::HWY_NAMESPACE::DF;
+using pipeline::HWY_NAMESPACE::VF;
 
+// unorm<8> of texture_format.cpp a lane: the code (to_unorm8's, span_simd-inl.h) over 255.
 HWY_INLINE VF Unorm8(VF v) {
     const DF df;
-    const DD dd;
-    v = hn::IfThenElse(hn::Gt(v, hn::Zero(df)), hn::Min(v, hn::Set(df, 1.0f)), hn::Zero(df));
-    const auto k = hn::Set(dd, 255.0), half = hn::Set(dd, 0.5);
-    const auto lo = hn::Add(hn::Mul(hn::PromoteTo(dd, hn::LowerHalf(DH(), v)), k), half);
-    const auto hi = hn::Add(hn::Mul(hn::PromoteTo(dd, hn::UpperHalf(DH(), v)), k), half);
-    const auto codes = hn::Combine(DI(), hn::DemoteTo(DIH(), hi), hn::DemoteTo(DIH(), lo));
-    return hn::Div(hn::ConvertTo(df, codes), hn::Set(df, 255.0f));
+    return hn::Div(hn::ConvertTo(df, pipeline::HWY_NAMESPACE::Unorm8(v)), hn::Set(df, 255.0f));
 }
 
 // Channel vectors of texels 2i (even) and 2i + 1 (odd), i = first .. first + lanes - 1.
