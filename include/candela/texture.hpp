@@ -4,11 +4,12 @@
 // is in texture_sampling.hpp, texture units in texture_units.hpp; docs/textures.md has the rules.
 //
 // Storage: a texel is converted to its internal format when the image is specified (components
-// chosen by the base format, quantized to the format's precision) and kept as the exact float
-// value that format holds, already expanded to RGBA by Table 3.20. So sampling never sees more
-// precision than the format has, and filters run on linear values (sRGB decoded before filtering).
-// Images have border width 0 (the border colour supplies border texels) or 1 (GL 1.0 texture
-// borders: the image carries its own border texels, read by CLAMP and CLAMP_TO_BORDER).
+// chosen by the base format, quantized to the format's precision) and kept as the exact value
+// that format holds, already expanded to RGBA by Table 3.20: the 8-bit unorm formats as RGBA8
+// codes (code k is the value float(k) / 255), every other format as floats. So sampling never sees
+// more precision than the format has, and filters run on linear values (sRGB decoded before
+// filtering). Images have border width 0 (the border colour supplies border texels) or 1 (GL 1.0
+// texture borders: the image carries its own border texels, read by CLAMP and CLAMP_TO_BORDER).
 
 #include "candela/base_format.hpp"
 #include "candela/color.hpp"
@@ -16,6 +17,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -75,6 +77,29 @@ Rgba convert_valid_texel(TextureFormat format, Rgba color);
 using TexelConvertFn = Rgba (*)(Rgba);
 TexelConvertFn texel_convert_function(TextureFormat format);
 
+/// Whether images of the format keep RGBA8 codes (TextureImage::codes) instead of floats: the
+/// 8-bit unorm formats, whose every value is a code k / 255 (not sRGB, whose values are decoded).
+constexpr bool stores_unorm8(TextureFormat f) {
+    return f.precision == TexelPrecision::Bits8;
+}
+
+/// The four channels of an RGBA8 code word (R in the low byte) as the values they stand for:
+/// float(k) / 255 each, what convert_to_texel stores for an 8-bit format.
+struct Unorm8Values {
+    std::array<float, 256> of{};
+    constexpr Unorm8Values() {
+        for (int k = 0; k < 256; ++k)
+            of[static_cast<std::size_t>(k)] = static_cast<float>(k) / 255.0f;
+    }
+};
+inline constexpr Unorm8Values kUnorm8Values{};
+inline Rgba decode_unorm8_texel(std::uint32_t code) {
+    const auto& v = kUnorm8Values.of;
+    return {v[code & 0xFFu], v[(code >> 8) & 0xFFu], v[(code >> 16) & 0xFFu], v[code >> 24]};
+}
+/// The code word of a stored 8-bit texel (each channel one of the values k / 255).
+std::uint32_t encode_unorm8_texel(const Rgba& texel);
+
 /// One mipmap level (or one cube face of one level). 1D and 2D images have depth 1; a 3D image
 /// (EXT_texture3D, GL 1.2) is `depth` 2D images stacked along r.
 class TextureImage {
@@ -108,11 +133,19 @@ class TextureImage {
     /// constructors and with_border do.
     static TextureImage from_stored(int border_dims, int width, int height, int depth,
                                     TextureFormat format, std::vector<Rgba> texels);
+    /// from_stored for a format that stores_unorm8, from its code words (encode_unorm8_texel's);
+    /// throws std::invalid_argument for another format, and as from_stored does.
+    static TextureImage from_codes(int border_dims, int width, int height, int depth,
+                                   TextureFormat format, std::vector<std::uint32_t> codes);
     /// glTexSubImage: overwrites the w x h x d box at (x, y, z) of the stored texels (border
     /// texels included: stored coordinates start at the border) with texels already stored
     /// (as from_stored), row-major, image after image. Throws std::out_of_range for a box
     /// outside the stored image and std::invalid_argument for a size mismatch.
     void replace_stored(int x, int y, int z, int w, int h, int d, std::span<const Rgba> texels);
+    /// replace_stored from code words, for a format that stores_unorm8 (std::invalid_argument
+    /// for another).
+    void replace_codes(int x, int y, int z, int w, int h, int d,
+                       std::span<const std::uint32_t> codes);
 
     static constexpr int kMaxSize = 1 << 15;
 
@@ -132,16 +165,14 @@ class TextureImage {
     Rgba texel(int i, int j, int k = 0) const;
     /// Unchecked access for the samplers; with a border, -1 and the inner size on a bordered
     /// axis are the border texels.
-    const Rgba& texel_unchecked(int i, int j) const {
-        return texels_[static_cast<std::size_t>(
-            static_cast<std::ptrdiff_t>(j + by_) * (width_ + 2 * bx_) + (i + bx_))];
-    }
-    const Rgba& texel_unchecked(int i, int j, int k) const {
-        return texels_[static_cast<std::size_t>(
-            (static_cast<std::ptrdiff_t>(k + bz_) * (height_ + 2 * by_) + (j + by_)) *
-                (width_ + 2 * bx_) +
-            (i + bx_))];
-    }
+    Rgba texel_unchecked(int i, int j) const { return stored_at(index(i, j, 0)); }
+    Rgba texel_unchecked(int i, int j, int k) const { return stored_at(index(i, j, k)); }
+
+    /// The storage itself, for the fast paths: every stored texel (border included, row-major,
+    /// image after image) as RGBA8 code words when the format stores_unorm8 (floats() is then
+    /// empty), else as floats (codes() empty).
+    std::span<const std::uint32_t> codes() const { return codes_; }
+    std::span<const Rgba> floats() const { return texels_; }
     /// Whether (i, j, k) is a stored texel: inside, or on the border of a bordered image.
     bool stores(int i, int j, int k) const {
         return i >= -bx_ && i < width_ + bx_ && j >= -by_ && j < height_ + by_ && k >= -bz_ &&
@@ -149,9 +180,24 @@ class TextureImage {
     }
 
   private:
-    friend class Texture; // overwrite_stored hands out stored_texels()
-    /// Every stored texel, for overwriting with stored values (Texture::overwrite_stored).
-    std::span<Rgba> stored_texels() { return texels_; }
+    friend class Texture; // overwrite_stored / overwrite_codes hand out the storage
+    std::span<Rgba> stored_floats() { return texels_; }
+    std::span<std::uint32_t> stored_codes() { return codes_; }
+    std::size_t index(int i, int j, int k) const {
+        return static_cast<std::size_t>(
+            (static_cast<std::ptrdiff_t>(k + bz_) * (height_ + 2 * by_) + (j + by_)) *
+                (width_ + 2 * bx_) +
+            (i + bx_));
+    }
+    Rgba stored_at(std::size_t at) const {
+        return unorm8_ ? decode_unorm8_texel(codes_[at]) : texels_[at];
+    }
+    /// Stores texels already converted (as from_stored takes them), packing them for codes.
+    void store(std::span<const Rgba> texels);
+    /// The box check of replace_stored, then put(first, last, at) for each row of the box.
+    template <class Stored, class Given, class Put>
+    void replace_box(std::vector<Stored>& storage, int x, int y, int z, int w, int h, int d,
+                     std::span<const Given> texels, Put put);
     /// An image of the sizes and format with no texels yet, after every check of the
     /// constructors (border_dims 0) or with_border (1 to 3); `count` texels are to come.
     static TextureImage shaped(int border_dims, int width, int height, int depth,
@@ -160,7 +206,9 @@ class TextureImage {
     int width_ = 0, height_ = 0, depth_ = 0;
     int border_ = 0, bx_ = 0, by_ = 0, bz_ = 0; // border width, and per axis whether it has it
     TextureFormat format_{};
-    std::vector<Rgba> texels_;
+    bool unorm8_ = false;              // stores_unorm8(format_): codes_ holds the texels
+    std::vector<Rgba> texels_;         // every other format
+    std::vector<std::uint32_t> codes_; // R | G << 8 | B << 16 | A << 24
 };
 
 /// In the priority order of spec 3.8.15 (the highest enabled target of a unit is sampled):
@@ -227,10 +275,16 @@ class Texture {
     /// TextureImage::replace_stored on an image that is specified (std::invalid_argument if not).
     void replace_stored(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
                         std::span<const Rgba> texels);
+    /// TextureImage::replace_codes on an image that is specified.
+    void replace_codes(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
+                       std::span<const std::uint32_t> codes);
     /// The stored texels of a specified image (border included, row-major, image after image)
     /// to be overwritten in place with texels already stored (as from_stored takes them):
     /// glTexImage of an image of the same shape again. std::invalid_argument if not specified.
+    /// For an image that stores floats (std::invalid_argument for one that keeps codes).
     std::span<Rgba> overwrite_stored(int level, CubeFace face);
+    /// The same for an image whose format stores_unorm8: its code words (TextureImage::codes).
+    std::span<std::uint32_t> overwrite_codes(int level, CubeFace face);
 
     const SamplerParams& params() const { return params_; }
     /// Throws std::invalid_argument for negative base/max levels or NaN LODs.
@@ -265,6 +319,8 @@ class Texture {
 
   private:
     void derive_levels(CubeFace face, const ParallelFor& parallel = {});
+    TextureImage& image_to_overwrite(int level, CubeFace face, bool codes);
+    TextureImage& image_to_replace(int level, CubeFace face);
     std::vector<TextureImage>& levels(CubeFace face);
     void update();
 

@@ -343,22 +343,40 @@ void tex_image(GLenum target, GLint level, GLint ifmt, ImageSize s, GLint border
             const int border_dims = border == 0 ? 0 : target_dims(it->target);
             TextureObject& obj = bound_object(*ctx, it->target);
             const TextureImage& old = obj.texture->image(level, it->face);
-            if (old.stored_width() == s.w && old.stored_height() == s.h &&
-                old.stored_depth() == s.d && old.format() == *tf && old.border() == border) {
-                // The same shape again (a streamed image): straight into the storage it has,
-                // which spares a copy and the allocator's fresh pages.
-                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert,
-                                         obj.texture->overwrite_stored(level, it->face),
-                                         renderer_threads(*ctx));
-                set_level_format(*ctx, *it, level, ifmt);
-            } else {
-                texels.resize(static_cast<std::size_t>(s.w) * static_cast<std::size_t>(s.h));
-                stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, texels,
-                                         renderer_threads(*ctx));
-                set_level(
-                    *ctx, *it, level, ifmt,
-                    TextureImage::from_stored(border_dims, s.w, s.h, s.d, *tf, std::move(texels)));
-            }
+            const bool same_shape = old.stored_width() == s.w && old.stored_height() == s.h &&
+                                    old.stored_depth() == s.d && old.format() == *tf &&
+                                    old.border() == border;
+            // Into the storage the level has when it has this shape again (a streamed image:
+            // no copy, no fresh pages to fault in), else into a new image.
+            const auto load = [&]<class Word>(std::span<Word> (Texture::*overwrite)(int, CubeFace),
+                                              auto fill, auto make) {
+                if (same_shape) {
+                    fill(((*obj.texture).*overwrite)(level, it->face));
+                    return set_level_format(*ctx, *it, level, ifmt);
+                }
+                std::vector<Word> words(static_cast<std::size_t>(s.w) *
+                                        static_cast<std::size_t>(s.h));
+                fill(std::span<Word>(words));
+                set_level(*ctx, *it, level, ifmt,
+                          make(border_dims, s.w, s.h, s.d, *tf, std::move(words)));
+            };
+            const ParallelFor threads = renderer_threads(*ctx);
+            if (stores_unorm8(*tf)) // RGBA8 code words: rows of RGBA bytes are copied
+                load(
+                    &Texture::overwrite_codes,
+                    [&](std::span<std::uint32_t> out) {
+                        stored_codes_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, out,
+                                                threads);
+                    },
+                    &TextureImage::from_codes);
+            else
+                load(
+                    &Texture::overwrite_stored,
+                    [&](std::span<Rgba> out) {
+                        stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert,
+                                                 out, threads);
+                    },
+                    &TextureImage::from_stored);
         } else {
             unpack_any(*ctx, dims, s, format, type, pixels, texels);
             set_level(*ctx, *it, level, ifmt, make_image(it->target, s, border, *tf, texels));
@@ -413,7 +431,14 @@ void tex_sub_image(GLenum target, GLint level, ImageOffset o, ImageSize s, GLenu
     std::vector<Rgba> sub;
     try {
         const TexelConverter convert(old.format());
-        if (dims < 3 && takes_bytes_path(format, type, pixels, ctx->pixels.transfer)) {
+        const bool bytes = dims < 3 && takes_bytes_path(format, type, pixels, ctx->pixels.transfer);
+        if (bytes && stores_unorm8(old.format())) { // RGBA8 code words
+            std::vector<std::uint32_t> codes(static_cast<std::size_t>(s.w) *
+                                             static_cast<std::size_t>(s.h));
+            stored_codes_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, codes);
+            obj.texture->replace_codes(level, it->face, o.x + bx, o.y + by, o.z + bz, s.w, s.h, s.d,
+                                       codes);
+        } else if (bytes) {
             sub.resize(static_cast<std::size_t>(s.w) * static_cast<std::size_t>(s.h));
             stored_texels_from_bytes(ctx->unpack, s.w, s.h, format, pixels, convert, sub);
         } else {
@@ -423,7 +448,9 @@ void tex_sub_image(GLenum target, GLint level, ImageOffset o, ImageSize s, GLenu
     } catch (const std::bad_alloc&) {
         return ctx->record_error(GL_OUT_OF_MEMORY);
     }
-    obj.texture->replace_stored(level, it->face, o.x + bx, o.y + by, o.z + bz, s.w, s.h, s.d, sub);
+    if (!sub.empty())
+        obj.texture->replace_stored(level, it->face, o.x + bx, o.y + by, o.z + bz, s.w, s.h, s.d,
+                                    sub);
     // GENERATE_MIPMAP: the levels below follow the base, only where the region reaches.
     if (obj.generate_mipmap && level == obj.texture->params().base_level)
         obj.texture->generate_mipmaps(it->face, o.x, o.y, o.x + s.w, o.y + s.h);

@@ -6,8 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <functional>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -61,6 +64,20 @@ inline void finish_streaming() {
 #if defined(__SSE2__)
     _mm_sfence(); // the streamed texels are ordered before what the caller writes next
 #endif
+}
+
+// rows(j0, j1) for every row of the image: large images by bands of rows on `parallel`'s
+// threads (every row is its own), others in one call.
+void by_bands(const ParallelFor& parallel, int width, int height,
+              const std::function<void(int, int)>& rows) {
+    const std::size_t texels = static_cast<std::size_t>(std::max(width, 0)) *
+                               static_cast<std::size_t>(std::max(height, 0));
+    if (!parallel || texels < kParallelTexels) return rows(0, height);
+    const int band_rows = std::max(1, static_cast<int>(kParallelTexels) / std::max(width, 1));
+    parallel(static_cast<std::size_t>((height + band_rows - 1) / band_rows), [&](std::size_t b) {
+        const int j0 = static_cast<int>(b) * band_rows;
+        rows(j0, std::min(height, j0 + band_rows));
+    });
 }
 
 } // namespace
@@ -135,12 +152,60 @@ void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int heigh
         }
     };
     const auto rows = [&](int j0, int j1) { stream ? streamed_rows(j0, j1) : plain_rows(j0, j1); };
-    // Large images by bands of rows on `parallel`'s threads: every row is its own.
-    if (!parallel || out.size() < kParallelTexels) return rows(0, height);
-    const int band_rows = std::max(1, static_cast<int>(kParallelTexels) / std::max(width, 1));
-    parallel(static_cast<std::size_t>((height + band_rows - 1) / band_rows), [&](std::size_t b) {
-        const int j0 = static_cast<int>(b) * band_rows;
-        rows(j0, std::min(height, j0 + band_rows));
+    by_bands(parallel, width, height, rows);
+}
+
+void stored_codes_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
+                             const void* pixels, const TexelConverter& convert,
+                             std::span<std::uint32_t> out, const ParallelFor& parallel) {
+    if (!pixels) { // the reference unpacks transparent black
+        std::fill(out.begin(), out.end(), encode_unorm8_texel(convert(Rgba{0, 0, 0, 0})));
+        return;
+    }
+    // Per stored channel t, the byte of the group it is read from (any, for a constant) and the
+    // code word bits each byte value gives it: the converter's value, encoded.
+    const std::array<int, 4> rgba = rgba_sources(format);
+    std::array<std::size_t, 4> byte{};
+    std::array<std::array<std::uint32_t, 256>, 4> bits{};
+    bool identity = true;
+    for (int t = 0; t < 4; ++t) {
+        const int c = convert.source_channel(t);
+        const int k = c < 0 ? -1 : rgba[static_cast<std::size_t>(c)];
+        byte[static_cast<std::size_t>(t)] = static_cast<std::size_t>(std::max(k, 0));
+        identity = identity && k == t;
+        for (int v = 0; v < 256; ++v) {
+            // A constant channel reads any code; a constant source channel is code 0 or 255.
+            const int code = k >= 0 ? v : (k == -2 ? 255 : 0);
+            const float value = convert.from_unorm8(t, code);
+            const std::uint32_t mine = encode_unorm8_texel(Rgba{value, 0, 0, 0});
+            bits[static_cast<std::size_t>(t)][static_cast<std::size_t>(v)] = mine << (8 * t);
+            identity = identity && mine == static_cast<std::uint32_t>(v);
+        }
+    }
+    const auto group = static_cast<std::size_t>(color_format_components(format));
+    const std::size_t stride = modes.row_stride(width, group, 1);
+    const auto* base =
+        static_cast<const std::uint8_t*>(pixels) + modes.start_offset(width, group, 1);
+    const auto w = static_cast<std::size_t>(width);
+    // RGBA bytes into a format that keeps all four as they come: the rows are the code words.
+    if (identity && group == 4 && std::endian::native == std::endian::little) {
+        by_bands(parallel, width, height, [out, base, stride, w](int j0, int j1) {
+            for (int j = j0; j < j1; ++j)
+                std::memcpy(out.data() + static_cast<std::size_t>(j) * w,
+                            base + static_cast<std::size_t>(j) * stride, w * 4);
+        });
+        return;
+    }
+    // The loop takes what it reads by value: stores through `dst` could alias any capture.
+    const auto* table = &bits;
+    by_bands(parallel, width, height, [out, base, stride, group, w, byte, table](int j0, int j1) {
+        const auto& [t0, t1, t2, t3] = *table;
+        std::uint32_t* dst = out.data() + static_cast<std::size_t>(j0) * w;
+        for (int j = j0; j < j1; ++j) {
+            const std::uint8_t* p = base + static_cast<std::size_t>(j) * stride;
+            for (std::size_t i = 0; i < w; ++i, p += group, ++dst)
+                *dst = t0[p[byte[0]]] | t1[p[byte[1]]] | t2[p[byte[2]]] | t3[p[byte[3]]];
+        }
     });
 }
 

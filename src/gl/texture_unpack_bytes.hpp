@@ -12,6 +12,7 @@
 
 #include <GL/gl.h>
 
+#include <cstdint>
 #include <span>
 
 namespace candela::gl {
@@ -28,6 +29,13 @@ bool takes_bytes_path(GLenum format, GLenum type, const void* pixels,
 void stored_texels_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
                               const void* pixels, const TexelConverter& convert,
                               std::span<Rgba> out, const ParallelFor& parallel = {});
+
+/// The same for a converter whose format stores_unorm8: the image as RGBA8 code words
+/// (TextureImage::codes), the values stored_texels_from_bytes gives, encoded; RGBA rows into
+/// RGBA8 are copied as they are.
+void stored_codes_from_bytes(const PixelStoreModes& modes, int width, int height, GLenum format,
+                             const void* pixels, const TexelConverter& convert,
+                             std::span<std::uint32_t> out, const ParallelFor& parallel = {});
 
 /// The same image unpacked only (spec 3.6.4's colours before any conversion: what unpack_image
 /// gives), for glDrawPixels: the byte path with a converter that keeps every value (RGBA32F).

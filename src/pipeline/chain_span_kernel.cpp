@@ -57,11 +57,22 @@ HWY_INLINE Texel Select(MF m, const Texel& yes, const Texel& no) {
             hn::IfThenElse(m, yes.b, no.b), hn::IfThenElse(m, yes.a, no.a)};
 }
 
-// Texels (i, j) of a level: each 16-byte texel as two 64-bit gathers, (r, g) and (b, a), half
-// the elements of four float gathers; even and odd floats then part the channels.
+// Texels (i, j) of a level of RGBA8 code words: one 32-bit gather, each channel decoded to the
+// value its code stands for.
+HWY_INLINE Texel FetchCodes(const FastSampler::Level& img, VI at) {
+    const DI di;
+    const VI words = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(img.codes), at);
+    return {DecodeUnorm8(Rgba8Channel<0>(words)), DecodeUnorm8(Rgba8Channel<1>(words)),
+            DecodeUnorm8(Rgba8Channel<2>(words)), DecodeUnorm8(Rgba8Channel<3>(words))};
+}
+
+// Texels (i, j) of a level: code words as above; each 16-byte float texel as two 64-bit
+// gathers, (r, g) and (b, a), half the elements of four float gathers, even and odd floats then
+// parting the channels.
 HWY_INLINE Texel Fetch(const FastSampler::Level& img, VI i, VI j) {
     const DF df;
     const DI di;
+    if (img.codes) return FetchCodes(img, hn::Add(hn::Mul(j, hn::Set(di, img.width)), i));
     const hn::Repartition<std::uint64_t, DF> d64;
     const hn::Repartition<std::int64_t, DF> di64;
     const hn::Half<DI> dih;

@@ -72,6 +72,28 @@ HWY_INLINE VI PackRgba8(VI r, VI g, VI b, VI a) {
                   hn::Or(hn::ShiftLeft<16>(b), hn::ShiftLeft<24>(a)));
 }
 
+// Channel C (0 = r .. 3 = a) of RGBA8 pixels (or texel code words) as int32 codes 0..255.
+template <int C>
+HWY_INLINE VI Rgba8Channel(VI pixels) {
+    return hn::And(hn::ShiftRight<8 * C>(pixels), hn::Set(DI(), 0xFF));
+}
+
+// code / 255 as IEEE division rounds it: the value an 8-bit texel's code stands for
+// (kUnorm8Values, texture.hpp). With a fused multiply-add, the product by fl(1 / 255) corrected
+// once by its exact residual k - q * 255 (correctly rounded for every code, which the tests check
+// exhaustively on every target); without one, the division.
+HWY_INLINE VF DecodeUnorm8(VI code) {
+    const DF df;
+    const VF k = hn::ConvertTo(df, code);
+#if HWY_NATIVE_FMA
+    const VF r = hn::Set(df, 1.0f / 255.0f);
+    const VF q = hn::Mul(k, r);
+    return hn::MulAdd(hn::NegMulAdd(q, hn::Set(df, 255.0f), k), r, q);
+#else
+    return hn::Div(k, hn::Set(df, 255.0f));
+#endif
+}
+
 // The live lanes' RGBA8 pixels into a colour row (from the step's first pixel).
 HWY_INLINE void StorePixels(VI pixels, MI live, Rgba8* row) {
     const DU du;

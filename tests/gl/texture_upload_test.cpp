@@ -2,11 +2,13 @@
 // (unpack_texture_image, then convert_to_texel), bit for bit, on random images, client formats,
 // internal formats and unpack modes; and glTexSubImage with GENERATE_MIPMAP and a re-specified
 // image of the same shape against building the texture from scratch.
+#include "colour_texture_formats.hpp"
 #include "gl/pixel_unpack.hpp"
 #include "gl/texture_unpack.hpp"
 #include "gl/texture_unpack_bytes.hpp"
 #include "gl_fixture.hpp"
 
+#include <array>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -20,19 +22,9 @@ const GLenum kByteFormats[] = {
     GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
     GL_RGB, GL_BGR,   GL_RGBA, GL_BGRA};
 
-std::vector<TextureFormat> colour_formats() {
-    std::vector<TextureFormat> out;
-    for (int b = 0; b < 6; ++b)
-        for (int p = 0; p <= static_cast<int>(TexelPrecision::Float32); ++p) {
-            const TextureFormat f{static_cast<BaseFormat>(b), static_cast<TexelPrecision>(p)};
-            if (is_valid(f)) out.push_back(f);
-        }
-    return out;
-}
-
 TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
     std::mt19937 rng(3);
-    const std::vector<TextureFormat> formats = colour_formats();
+    const std::vector<TextureFormat> formats = colour_texture_formats();
     const gl::PixelTransfer identity;
     const gl::PixelMaps maps;
     int taken = 0;
@@ -63,6 +55,53 @@ TEST(TextureUploadBytes, MatchesTheReferenceOnRandomImages) {
         ++taken;
     }
     EXPECT_EQ(taken, 600);
+}
+
+TEST(TextureUploadBytes, CodeWordsAreTheReferenceTexelsEncoded) {
+    // The 8-bit formats keep RGBA8 code words: stored_codes_from_bytes must give the reference's
+    // texels, encoded, for every client format into every 8-bit base format (RGBA into RGBA8
+    // copies rows), with random unpack modes, whole and by bands of rows on several threads.
+    std::mt19937 rng(31);
+    const gl::PixelTransfer identity;
+    const gl::PixelMaps maps;
+    const ParallelFor threads = [](std::size_t n, const std::function<void(std::size_t)>& job) {
+        std::vector<std::thread> pool;
+        for (std::size_t i = n; i-- > 0;) pool.emplace_back([&job, i] { job(i); });
+        for (std::thread& t : pool) t.join();
+    };
+    for (int trial = 0; trial < 400; ++trial) {
+        const GLenum format =
+            trial % 4 == 0 ? GLenum{GL_RGBA} : kByteFormats[rng() % std::size(kByteFormats)];
+        const TextureFormat tf{static_cast<BaseFormat>(trial % 8 < 2 ? 5 : rng() % 6),
+                               TexelPrecision::Bits8};
+        const bool large = trial % 50 == 0; // over the banding threshold
+        const int w = large ? 600 : std::uniform_int_distribution<int>(1, 23)(rng);
+        const int h = large ? 450 : std::uniform_int_distribution<int>(1, 9)(rng);
+        gl::PixelStoreModes modes;
+        modes.alignment = 1 << std::uniform_int_distribution<int>(0, 3)(rng);
+        if (rng() % 2) modes.row_length = w + static_cast<int>(rng() % 5);
+        modes.skip_pixels = static_cast<int>(rng() % 3);
+        modes.skip_rows = static_cast<int>(rng() % 3);
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>((w + 8) * (h + 3) * 4 + 64));
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+        const void* pixels = trial % 40 == 1 ? nullptr : bytes.data();
+        std::vector<Rgba> reference;
+        gl::unpack_texture_image(modes, identity, maps, w, h, format, GL_UNSIGNED_BYTE, pixels,
+                                 reference);
+        std::vector<std::uint32_t> want(reference.size());
+        for (std::size_t i = 0; i < reference.size(); ++i) {
+            want[i] = encode_unorm8_texel(convert_to_texel(tf, reference[i]));
+            ASSERT_EQ(std::memcmp(std::array{decode_unorm8_texel(want[i])}.data(),
+                                  std::array{convert_to_texel(tf, reference[i])}.data(),
+                                  sizeof(Rgba)),
+                      0); // the code word stands for the reference's value exactly
+        }
+        std::vector<std::uint32_t> fast(reference.size(), 0xDEADBEEFu);
+        gl::stored_codes_from_bytes(modes, w, h, format, pixels, TexelConverter(tf), fast,
+                                    large ? threads : ParallelFor{});
+        ASSERT_EQ(fast, want) << "trial " << trial << " format 0x" << std::hex << format << " into "
+                              << texture_format_name(tf);
+    }
 }
 
 TEST(TextureUploadBytes, LargeImagesTakeTheStreamingPathWithTheSameTexels) {

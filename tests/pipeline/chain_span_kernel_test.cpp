@@ -306,6 +306,81 @@ TEST(ChainSpanKernel, MatchesTheQuadChainOnEveryCompiledTarget) {
     RecordProperty("targets", test::target_names(tried));
 }
 
+TEST(ChainSpanKernel, ReadsEveryTexelCodeAsItsValueOnEveryTarget) {
+    // NEAREST and REPLACE into an unclamped float buffer: each pixel is its texel's value, so the
+    // kernel's decode of every RGBA8 code (a product and one correction with a fused multiply-add,
+    // a division without) must give k / 255 exactly, in every channel.
+    const auto tried = test::on_every_simd_target([] {
+        const auto code = [](int x, int c) {
+            return std::array<int, 4>{x, 255 - x, (x * 7) & 255,
+                                      (x * 13 + 5) & 255}[static_cast<std::size_t>(c)];
+        };
+        std::vector<Rgba> texels;
+        for (int x = 0; x < 256; ++x)
+            texels.push_back(
+                {static_cast<float>(code(x, 0)) / 255.0f, static_cast<float>(code(x, 1)) / 255.0f,
+                 static_cast<float>(code(x, 2)) / 255.0f, static_cast<float>(code(x, 3)) / 255.0f});
+        auto texture = std::make_shared<Texture>(TextureTarget::Texture2D);
+        texture->set_image(0, TextureImage(256, 1, kRgba8, texels));
+        ASSERT_EQ(texture->image(0).codes().size(), 256u); // kept as code words
+        SamplerParams p;
+        p.min_filter = MinFilter::Nearest;
+        p.mag_filter = MagFilter::Nearest;
+        p.wrap_s = p.wrap_t = WrapMode::ClampToEdge;
+        texture->set_params(p);
+        RenderState state;
+        state.texture_units[0].enabled = true;
+        state.fragment.textures[0].texture = texture;
+        state.fragment.tex_env[0].mode = TexEnvMode::Replace;
+        state.fragment.clamp_fragment_color = false;
+        RasterLayout lay;
+        lay.tex[0] = 0;
+        lay.primary = 4;
+        lay.interp = 8;
+        for (std::size_t k = 0; k < 8; ++k)
+            lay.src[0][k] = lay.src[1][k] = static_cast<std::uint8_t>(k);
+        Framebuffer fb(FramebufferConfig{256, 2, PixelFormat::Rgba32F});
+        const FragmentProgram program =
+            make_fragment_program(state, state.key(), lay, fb, FragmentOptions{});
+        ASSERT_TRUE(program.span_chain.on);
+        DrawContext ctx;
+        ctx.bounds = {0, 0, 256, 2};
+        ctx.raster = lay;
+        ctx.program = &program;
+        ctx.clamp_fragment_color = program.clamp;
+        ctx.target = &fb;
+        // s = x / 256 across the buffer (texel x at pixel x), t = 1 / 2, colour white.
+        float slots[4][8];
+        WindowVertex v[4];
+        for (int i = 0; i < 4; ++i) {
+            const float x = (i & 1) ? 256.0f : 0.0f, y = (i & 2) ? 2.0f : 0.0f;
+            const float a[8] = {x / 256.0f, 0.5f, 0, 1, 1, 1, 1, 1};
+            std::copy(a, a + 8, slots[i]);
+            v[i].x = x;
+            v[i].y = y;
+            v[i].z = 0.5f;
+            v[i].inv_w = 1;
+            v[i].slots = slots[i];
+        }
+        FragmentQuad q;
+        for (const auto& [a, b, c] : {std::array{0, 1, 2}, std::array{1, 3, 2}}) {
+            TriangleSetup t;
+            ASSERT_TRUE(setup_triangle(v[a], v[b], v[c], lay, 0, true, slots[c], ctx.bounds, t));
+            raster_triangle_chain(t, PixelRect{0, 0, 256, 2}, ctx, q);
+        }
+        for (int y = 0; y < 2; ++y) {
+            const auto* row = reinterpret_cast<const float*>(fb.color_row_bytes(y));
+            for (int x = 0; x < 256; ++x)
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_EQ(row[4 * x + c],
+                              kUnorm8Values.of[static_cast<std::size_t>(code(x, c))])
+                        << "pixel " << x << "," << y << " channel " << c;
+        }
+    });
+    EXPECT_GE(tried.size(), 2u);
+    RecordProperty("targets", test::target_names(tried));
+}
+
 TEST(ChainSpanKernel, CoversOnlyTheChainsItImplements) {
     RenderState state;
     state.texture_units[0].enabled = true;

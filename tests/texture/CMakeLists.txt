@@ -6,4 +6,5 @@ candela_add_test(test_texture LABEL texture
           texture_3d_test.cpp # 3D textures
           texture_border_test.cpp # texture borders
           lod_math_test.cpp # the LOD arithmetic every path shares
-          mipmap_kernel_test.cpp) # the 8-bit SIMD mipmap box
+          mipmap_kernel_test.cpp # the 8-bit SIMD mipmap box
+          texel_storage_test.cpp) # code words for the 8-bit formats, floats for the rest

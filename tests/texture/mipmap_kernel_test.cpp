@@ -1,5 +1,6 @@
 // GENERATE_MIPMAP's 8-bit SIMD box (pipeline/texture/mipmap_kernel) against the scalar
-// reference, the 2x2 mean then the format's own conversion (texel_convert_function), for every
+// reference, the 2x2 mean of the codes' values then the format's own conversion
+// (texel_convert_function), for every
 // base format of 8-bit precision, rows of every length up to a few vectors and sums that land
 // on the halfway codes, on every compiled Highway target; and whole chains generated in place
 // (the same image loaded again) against chains generated afresh.
@@ -11,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstring>
 #include <functional>
@@ -39,6 +42,12 @@ std::vector<Rgba> random_texels(std::mt19937& rng, TextureFormat f, std::size_t 
     return out;
 }
 
+std::vector<std::uint32_t> codes_of(const std::vector<Rgba>& texels) {
+    std::vector<std::uint32_t> out(texels.size());
+    std::transform(texels.begin(), texels.end(), out.begin(), encode_unorm8_texel);
+    return out;
+}
+
 TEST(MipmapKernel, BoxRowsMatchTheScalarMeanAndConversionOnEveryTarget) {
     const auto tried = test::on_every_simd_target([] {
         std::mt19937 rng(808);
@@ -46,17 +55,19 @@ TEST(MipmapKernel, BoxRowsMatchTheScalarMeanAndConversionOnEveryTarget) {
             const TextureFormat f{base, TexelPrecision::Bits8};
             const TexelConvertFn convert = texel_convert_function(f);
             for (std::size_t count = 1; count <= 70; ++count) {
-                const auto row0 = random_texels(rng, f, 2 * count);
-                const auto row1 = random_texels(rng, f, 2 * count);
-                std::vector<Rgba> got(count);
-                mipmap_kernel::box_row_unorm8(row0.data(), row1.data(), got.data(), count);
+                const auto row0 = codes_of(random_texels(rng, f, 2 * count));
+                const auto row1 = codes_of(random_texels(rng, f, 2 * count));
+                std::vector<std::uint32_t> got(count);
+                mipmap_kernel::box_row_codes(row0.data(), row1.data(), got.data(), count);
                 for (std::size_t i = 0; i < count; ++i) {
-                    const Rgba a = row0[2 * i], b = row0[2 * i + 1], c = row1[2 * i],
-                               d = row1[2 * i + 1];
+                    const Rgba a = decode_unorm8_texel(row0[2 * i]),
+                               b = decode_unorm8_texel(row0[2 * i + 1]),
+                               c = decode_unorm8_texel(row1[2 * i]),
+                               d = decode_unorm8_texel(row1[2 * i + 1]);
                     const Rgba want =
                         convert({(a.r + b.r + c.r + d.r) * 0.25f, (a.g + b.g + c.g + d.g) * 0.25f,
                                  (a.b + b.b + c.b + d.b) * 0.25f, (a.a + b.a + c.a + d.a) * 0.25f});
-                    ASSERT_EQ(std::memcmp(&got[i], &want, sizeof(Rgba)), 0)
+                    ASSERT_EQ(got[i], encode_unorm8_texel(want))
                         << "seed base " << static_cast<int>(base) << " count " << count << " texel "
                         << i;
                 }
@@ -89,7 +100,8 @@ TEST(MipmapKernel, AChainGeneratedInPlaceEqualsOneGeneratedAfresh) {
                 ASSERT_EQ(x.height(), y.height());
                 for (int j = 0; j < y.height(); ++j)
                     for (int i = 0; i < y.width(); ++i)
-                        ASSERT_EQ(std::memcmp(&x.texel_unchecked(i, j), &y.texel_unchecked(i, j),
+                        ASSERT_EQ(std::memcmp(std::array{x.texel_unchecked(i, j)}.data(),
+                                              std::array{y.texel_unchecked(i, j)}.data(),
                                               sizeof(Rgba)),
                                   0)
                             << "level " << level << " at " << i << "," << j;
@@ -128,9 +140,9 @@ TEST(MipmapKernel, AChainBoxedInParallelBandsEqualsTheSerialOne) {
         const TextureImage& y = serial.image(level);
         for (int j = 0; j < y.height(); ++j)
             for (int i = 0; i < y.width(); ++i)
-                ASSERT_EQ(
-                    std::memcmp(&x.texel_unchecked(i, j), &y.texel_unchecked(i, j), sizeof(Rgba)),
-                    0)
+                ASSERT_EQ(std::memcmp(std::array{x.texel_unchecked(i, j)}.data(),
+                                      std::array{y.texel_unchecked(i, j)}.data(), sizeof(Rgba)),
+                          0)
                     << "level " << level << " at " << i << "," << j;
     }
 }

@@ -130,8 +130,9 @@ template <bool RepeatS, bool RepeatT>
 [[gnu::always_inline]] inline Lanes level_lanes(const FastSampler::Level& img, bool linear, float s,
                                                 float t) {
     const auto texel = [&img](int i, int j) {
-        return load(img.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(img.width) +
-                               static_cast<std::size_t>(i)]);
+        const std::size_t at = static_cast<std::size_t>(j) * static_cast<std::size_t>(img.width) +
+                               static_cast<std::size_t>(i);
+        return load(img.codes ? decode_unorm8_texel(img.codes[at]) : img.texels[at]);
     };
     if (!linear) {
         const double u = coordinate(s) * img.width;
@@ -169,7 +170,8 @@ FastSampler::FastSampler(const Texture& texture, float unit_bias)
         const TextureImage& img = texture.image(k);
         if (img.empty()) return;
         Level& l = levels_[static_cast<std::size_t>(k)];
-        l.texels = &img.texel_unchecked(0, 0);
+        l.texels = img.floats().empty() ? nullptr : img.floats().data();
+        l.codes = img.codes().empty() ? nullptr : img.codes().data();
         l.width = img.width();
         l.height = img.height();
         l.mask_w = pot_mask(l.width);

@@ -15,6 +15,7 @@
 #include "candela/texture.hpp"
 
 #include <array>
+#include <cstdint>
 
 namespace candela {
 
@@ -41,7 +42,8 @@ class FastSampler {
     using Lanes = float __attribute__((vector_size(16))); // an Rgba in one vector (GCC, Clang)
 
     struct Level {
-        const Rgba* texels = nullptr;
+        const Rgba* texels = nullptr;         // the level's floats, or
+        const std::uint32_t* codes = nullptr; // its RGBA8 code words (stores_unorm8)
         int width = 0, height = 0;
         int mask_w = -1, mask_h = -1; // size - 1 for a power-of-two size, else -1
     };

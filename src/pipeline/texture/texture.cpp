@@ -32,6 +32,24 @@ int floor_log2(int v) {
 
 } // namespace
 
+std::uint32_t encode_unorm8_texel(const Rgba& texel) {
+    // Each channel is some k / 255 (within half a code of k after the product); NaN gives 0.
+    const auto code = [](float v) {
+        const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+        return static_cast<std::uint32_t>(c * 255.0f + 0.5f);
+    };
+    return code(texel.r) | code(texel.g) << 8 | code(texel.b) << 16 | code(texel.a) << 24;
+}
+
+void TextureImage::store(std::span<const Rgba> texels) {
+    if (!unorm8_) {
+        texels_.assign(texels.begin(), texels.end());
+        return;
+    }
+    codes_.resize(texels.size());
+    std::transform(texels.begin(), texels.end(), codes_.begin(), encode_unorm8_texel);
+}
+
 TextureImage::TextureImage(int width, int height, TextureFormat format,
                            std::span<const Rgba> texels)
     : TextureImage(width, height, 1, format, texels) {}
@@ -39,9 +57,10 @@ TextureImage::TextureImage(int width, int height, TextureFormat format,
 TextureImage::TextureImage(int width, int height, int depth, TextureFormat format,
                            std::span<const Rgba> texels) {
     *this = shaped(0, width, height, depth, format, texels.size());
-    texels_.reserve(texels.size());
-    const TexelConvertFn convert = texel_convert_function(format); // validated above
-    for (const Rgba& c : texels) texels_.push_back(convert(c));
+    std::vector<Rgba> converted(texels.size());
+    std::transform(texels.begin(), texels.end(), converted.begin(),
+                   texel_convert_function(format)); // validated above
+    store(converted);
 }
 
 TextureImage TextureImage::shaped(int border_dims, int width, int height, int depth,
@@ -80,6 +99,7 @@ TextureImage TextureImage::shaped(int border_dims, int width, int height, int de
         throw std::invalid_argument(std::string(who) + ": " + std::to_string(count) +
                                     " texels for a " + size_text(width, height, depth) + " image");
     img.format_ = format;
+    img.unorm8_ = stores_unorm8(format);
     return img;
 }
 
@@ -104,21 +124,36 @@ TextureImage TextureImage::filled(int width, int height, int depth, TextureForma
 TextureImage TextureImage::with_border(int dims, int width, int height, int depth,
                                        TextureFormat format, std::span<const Rgba> texels) {
     TextureImage img = shaped(dims, width, height, depth, format, texels.size());
-    img.texels_.reserve(texels.size());
-    const TexelConvertFn convert = texel_convert_function(format); // validated above
-    for (const Rgba& c : texels) img.texels_.push_back(convert(c));
+    std::vector<Rgba> converted(texels.size());
+    std::transform(texels.begin(), texels.end(), converted.begin(),
+                   texel_convert_function(format)); // validated above
+    img.store(converted);
     return img;
 }
 
 TextureImage TextureImage::from_stored(int border_dims, int width, int height, int depth,
                                        TextureFormat format, std::vector<Rgba> texels) {
     TextureImage img = shaped(border_dims, width, height, depth, format, texels.size());
-    img.texels_ = std::move(texels);
+    if (img.unorm8_)
+        img.store(texels);
+    else
+        img.texels_ = std::move(texels);
     return img;
 }
 
-void TextureImage::replace_stored(int x, int y, int z, int w, int h, int d,
-                                  std::span<const Rgba> texels) {
+TextureImage TextureImage::from_codes(int border_dims, int width, int height, int depth,
+                                      TextureFormat format, std::vector<std::uint32_t> codes) {
+    TextureImage img = shaped(border_dims, width, height, depth, format, codes.size());
+    if (!img.unorm8_)
+        throw std::invalid_argument("TextureImage::from_codes: " + texture_format_name(format) +
+                                    " does not store RGBA8 codes");
+    img.codes_ = std::move(codes);
+    return img;
+}
+
+template <class Stored, class Given, class Put>
+void TextureImage::replace_box(std::vector<Stored>& storage, int x, int y, int z, int w, int h,
+                               int d, std::span<const Given> texels, Put put) {
     const int sw = stored_width(), sh = stored_height(), sd = stored_depth();
     if (x < 0 || y < 0 || z < 0 || w < 0 || h < 0 || d < 0 || x + w > sw || y + h > sh ||
         z + d > sd)
@@ -130,15 +165,34 @@ void TextureImage::replace_stored(int x, int y, int z, int w, int h, int d,
         throw std::invalid_argument(
             "TextureImage::replace_stored: " + std::to_string(texels.size()) + " texels for a " +
             size_text(w, h, d) + " box");
-    const Rgba* src = texels.data();
+    const Given* src = texels.data();
     for (int k = 0; k < d; ++k)
         for (int j = 0; j < h; ++j, src += row) {
             const std::size_t at = (static_cast<std::size_t>(z + k) * static_cast<std::size_t>(sh) +
                                     static_cast<std::size_t>(y + j)) *
                                        static_cast<std::size_t>(sw) +
                                    static_cast<std::size_t>(x);
-            std::copy(src, src + row, texels_.begin() + static_cast<std::ptrdiff_t>(at));
+            put(src, src + row, storage.begin() + static_cast<std::ptrdiff_t>(at));
         }
+}
+
+void TextureImage::replace_stored(int x, int y, int z, int w, int h, int d,
+                                  std::span<const Rgba> texels) {
+    if (unorm8_)
+        return replace_box(codes_, x, y, z, w, h, d, texels, [](auto from, auto to, auto at) {
+            std::transform(from, to, at, encode_unorm8_texel);
+        });
+    replace_box(texels_, x, y, z, w, h, d, texels,
+                [](auto from, auto to, auto at) { std::copy(from, to, at); });
+}
+
+void TextureImage::replace_codes(int x, int y, int z, int w, int h, int d,
+                                 std::span<const std::uint32_t> codes) {
+    if (!unorm8_)
+        throw std::invalid_argument("TextureImage::replace_codes: " + texture_format_name(format_) +
+                                    " does not store RGBA8 codes");
+    replace_box(codes_, x, y, z, w, h, d, codes,
+                [](auto from, auto to, auto at) { std::copy(from, to, at); });
 }
 
 Rgba TextureImage::texel(int i, int j, int k) const {
@@ -193,25 +247,47 @@ void Texture::set_face_image(CubeFace face, int level, TextureImage image) {
     update();
 }
 
-void Texture::replace_stored(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
-                             std::span<const Rgba> texels) {
+TextureImage& Texture::image_to_replace(int level, CubeFace face) {
     if (level < 0 || level >= kMaxLevels || static_cast<int>(face) >= face_count() ||
         image(level, face).empty())
         throw std::invalid_argument("Texture::replace_stored: level " + std::to_string(level) +
                                     " of face " + std::to_string(static_cast<int>(face)) +
                                     " is not specified");
-    levels(face)[static_cast<std::size_t>(level)].replace_stored(x, y, z, w, h, d, texels);
     generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
+    return levels(face)[static_cast<std::size_t>(level)];
+}
+
+void Texture::replace_stored(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
+                             std::span<const Rgba> texels) {
+    image_to_replace(level, face).replace_stored(x, y, z, w, h, d, texels);
+}
+
+void Texture::replace_codes(int level, CubeFace face, int x, int y, int z, int w, int h, int d,
+                            std::span<const std::uint32_t> codes) {
+    image_to_replace(level, face).replace_codes(x, y, z, w, h, d, codes);
+}
+
+TextureImage& Texture::image_to_overwrite(int level, CubeFace face, bool codes) {
+    const char* who = codes ? "Texture::overwrite_codes" : "Texture::overwrite_stored";
+    if (level < 0 || level >= kMaxLevels || static_cast<int>(face) >= face_count() ||
+        image(level, face).empty())
+        throw std::invalid_argument(std::string(who) + ": level " + std::to_string(level) +
+                                    " of face " + std::to_string(static_cast<int>(face)) +
+                                    " is not specified");
+    TextureImage& img = levels(face)[static_cast<std::size_t>(level)];
+    if (stores_unorm8(img.format()) != codes)
+        throw std::invalid_argument(std::string(who) + ": level " + std::to_string(level) +
+                                    (codes ? " does not store codes" : " stores codes"));
+    generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
+    return img;
 }
 
 std::span<Rgba> Texture::overwrite_stored(int level, CubeFace face) {
-    if (level < 0 || level >= kMaxLevels || static_cast<int>(face) >= face_count() ||
-        image(level, face).empty())
-        throw std::invalid_argument("Texture::overwrite_stored: level " + std::to_string(level) +
-                                    " of face " + std::to_string(static_cast<int>(face)) +
-                                    " is not specified");
-    generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(level)] = false;
-    return levels(face)[static_cast<std::size_t>(level)].stored_texels();
+    return image_to_overwrite(level, face, false).stored_floats();
+}
+
+std::span<std::uint32_t> Texture::overwrite_codes(int level, CubeFace face) {
+    return image_to_overwrite(level, face, true).stored_codes();
 }
 
 const TextureImage& Texture::image(int level, CubeFace face) const {
@@ -300,40 +376,57 @@ Rgba box_2x2(const TextureImage& src, int i, int j) {
 }
 
 // Whether the 8-bit SIMD box (mipmap_kernel.hpp) computes row j's texels [x0, x1) of the level
-// below src: 8-bit texels, no border, every box two texels wide.
+// below src: code words, no border, every box two texels wide.
 bool boxes_in_simd(const TextureImage& src) {
-    return src.format().precision == TexelPrecision::Bits8 && src.border() == 0 &&
-           src.depth() == 1 && src.width() >= 2;
+    return stores_unorm8(src.format()) && src.border() == 0 && src.depth() == 1 && src.width() >= 2;
 }
 
-// Texels [x0, x1) of row j of the level below a 2D (or 1D) image, stored at `out`.
-void box_row(const TextureImage& src, int j, int x0, int x1, Rgba* out) {
+// The storage of a level below a 2D (or 1D) image (no border, depth 1, the source's format):
+// its floats or its codes, the other empty; `width` texels a row.
+struct LevelOut {
+    std::span<Rgba> floats;
+    std::span<std::uint32_t> codes;
+    int width = 0;
+};
+
+// Texels [x0, x1) of row j of the level below a 2D (or 1D) image, into row j of `out`.
+void box_row(const TextureImage& src, int j, int x0, int x1, const LevelOut& out) {
+    const std::size_t at = static_cast<std::size_t>(j) * static_cast<std::size_t>(out.width) +
+                           static_cast<std::size_t>(x0);
     if (boxes_in_simd(src)) {
-        const int j0 = std::min(2 * j, src.height() - 1),
-                  j1 = std::min(2 * j + 1, src.height() - 1);
-        mipmap_kernel::box_row_unorm8(&src.texel_unchecked(2 * x0, j0),
-                                      &src.texel_unchecked(2 * x0, j1), out,
-                                      static_cast<std::size_t>(x1 - x0));
+        const auto row = [&src](int jj) {
+            return src.codes().data() + static_cast<std::size_t>(std::min(jj, src.height() - 1)) *
+                                            static_cast<std::size_t>(src.width());
+        };
+        mipmap_kernel::box_row_codes(row(2 * j) + 2 * x0, row(2 * j + 1) + 2 * x0,
+                                     out.codes.data() + at, static_cast<std::size_t>(x1 - x0));
         return;
     }
     // The expanded texels re-enter the conversion: Table 3.15 picks L = R, I = R, A = A again.
     const TexelConvertFn convert = texel_convert_function(src.format());
-    for (int i = x0; i < x1; ++i) out[i - x0] = convert(box_2x2(src, i, j));
+    for (int i = x0; i < x1; ++i) {
+        const Rgba t = convert(box_2x2(src, i, j));
+        const std::size_t k = at + static_cast<std::size_t>(i - x0);
+        if (out.codes.empty())
+            out.floats[k] = t;
+        else
+            out.codes[k] = encode_unorm8_texel(t);
+    }
 }
 
 constexpr std::size_t kParallelLevelTexels = 1 << 16; // smaller levels: one thread
 constexpr int kBandRows = 16;
 
-// The whole level below a 2D (or 1D) image into `out` (w * h texels, row-major); bands of rows
-// on `parallel`'s threads for large levels (every row is computed on its own).
-void box_level_2d(const TextureImage& src, std::span<Rgba> out, const ParallelFor& parallel = {}) {
+// The whole level below a 2D (or 1D) image into `out`; bands of rows on `parallel`'s threads
+// for large levels (every row is computed on its own).
+void box_level_2d(const TextureImage& src, const LevelOut& out, const ParallelFor& parallel = {}) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
     const auto rows = [&](int j0, int j1) {
-        for (int j = j0; j < j1; ++j)
-            box_row(src, j, 0, w,
-                    out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(w));
+        for (int j = j0; j < j1; ++j) box_row(src, j, 0, w, out);
     };
-    if (!parallel || out.size() < kParallelLevelTexels) return rows(0, h);
+    if (!parallel ||
+        static_cast<std::size_t>(w) * static_cast<std::size_t>(h) < kParallelLevelTexels)
+        return rows(0, h);
     parallel(static_cast<std::size_t>((h + kBandRows - 1) / kBandRows), [&](std::size_t band) {
         const int j0 = static_cast<int>(band) * kBandRows;
         rows(j0, std::min(h, j0 + kBandRows));
@@ -342,8 +435,14 @@ void box_level_2d(const TextureImage& src, std::span<Rgba> out, const ParallelFo
 
 TextureImage half_size_2d(const TextureImage& src) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
-    std::vector<Rgba> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-    box_level_2d(src, out);
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    if (stores_unorm8(src.format())) {
+        std::vector<std::uint32_t> codes(n);
+        box_level_2d(src, {{}, codes, w});
+        return TextureImage::from_codes(0, w, h, 1, src.format(), std::move(codes));
+    }
+    std::vector<Rgba> out(n);
+    box_level_2d(src, {out, {}, w});
     return TextureImage::from_stored(0, w, h, 1, src.format(), std::move(out));
 }
 
@@ -364,7 +463,7 @@ TextureImage half_size_3d(const TextureImage& src) {
                 for (int kk : pair(k, src.depth()))
                     for (int jj : pair(j, src.height()))
                         for (int ii : pair(i, src.width())) {
-                            const Rgba& t = src.texel_unchecked(ii, jj, kk);
+                            const Rgba t = src.texel_unchecked(ii, jj, kk);
                             sum = {sum.r + t.r, sum.g + t.g, sum.b + t.b, sum.a + t.a};
                         }
                 out.push_back({sum.r * 0.125f, sum.g * 0.125f, sum.b * 0.125f, sum.a * 0.125f});
@@ -397,7 +496,7 @@ TextureImage half_size_bordered(const TextureImage& src, int dims) {
                 for (int kk : sources(k, d, src.depth(), bz != 0))
                     for (int jj : sources(j, h, src.height(), by != 0))
                         for (int ii : sources(i, w, src.width(), true)) {
-                            const Rgba& t = src.texel_unchecked(ii, jj, kk);
+                            const Rgba t = src.texel_unchecked(ii, jj, kk);
                             sum = {sum.r + t.r, sum.g + t.g, sum.b + t.b, sum.a + t.a};
                         }
                 out.push_back({sum.r * 0.125f, sum.g * 0.125f, sum.b * 0.125f, sum.a * 0.125f});
@@ -450,7 +549,7 @@ void Texture::derive_levels(CubeFace face, const ParallelFor& parallel) {
         // lies: no allocation, no fresh pages to fault in.
         if (src.border() == 0 && src.depth() == 1 && dst.width() == w && dst.height() == h &&
             dst.depth() == 1 && dst.border() == 0 && dst.format() == src.format())
-            box_level_2d(src, dst.stored_texels(), parallel);
+            box_level_2d(src, {dst.stored_floats(), dst.stored_codes(), w}, parallel);
         else
             dst = half_size(src, dims);
         generated_[static_cast<std::size_t>(face)][static_cast<std::size_t>(k)] = true;
@@ -467,7 +566,6 @@ void Texture::generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1) {
     auto& generated = generated_[static_cast<std::size_t>(face)];
     x0 = std::clamp(x0, 0, base.width()), x1 = std::clamp(x1, x0, base.width());
     y0 = std::clamp(y0, 0, base.height()), y1 = std::clamp(y1, y0, base.height());
-    std::vector<Rgba> row;
     for (int k = b + 1; k <= p && x1 > x0 && y1 > y0; ++k) {
         const TextureImage& src = lv[static_cast<std::size_t>(k - 1)];
         TextureImage& dst = lv[static_cast<std::size_t>(k)];
@@ -482,11 +580,8 @@ void Texture::generate_mipmaps(CubeFace face, int x0, int y0, int x1, int y1) {
         // Texel i of this level reads texels 2i and 2i + 1 of the one above (clamped).
         x0 = std::min(x0 / 2, w - 1), x1 = std::min((x1 - 1) / 2, w - 1) + 1;
         y0 = std::min(y0 / 2, h - 1), y1 = std::min((y1 - 1) / 2, h - 1) + 1;
-        row.resize(static_cast<std::size_t>(x1 - x0));
-        for (int j = y0; j < y1; ++j) {
-            box_row(src, j, x0, x1, row.data());
-            dst.replace_stored(x0, j, 0, x1 - x0, 1, 1, row);
-        }
+        const LevelOut out{dst.stored_floats(), dst.stored_codes(), w};
+        for (int j = y0; j < y1; ++j) box_row(src, j, x0, x1, out);
     }
     update();
 }

@@ -61,13 +61,13 @@ double coordinate(float s, WrapMode mode) {
 
 // Indices -1 and the size are the border: the image's own border texels when it has a border
 // (spec 3.8.1), the border colour otherwise.
-const Rgba& fetch(const TextureImage& img, int i, int j, const Rgba& border) {
+Rgba fetch(const TextureImage& img, int i, int j, const Rgba& border) {
     if (i < 0 || j < 0 || i >= img.width() || j >= img.height())
         return img.border() != 0 && img.stores(i, j, 0) ? img.texel_unchecked(i, j) : border;
     return img.texel_unchecked(i, j);
 }
 
-const Rgba& fetch3(const TextureImage& img, int i, int j, int k, const Rgba& border) {
+Rgba fetch3(const TextureImage& img, int i, int j, int k, const Rgba& border) {
     if (i < 0 || j < 0 || k < 0 || i >= img.width() || j >= img.height() || k >= img.depth())
         return img.border() != 0 && img.stores(i, j, k) ? img.texel_unchecked(i, j, k) : border;
     return img.texel_unchecked(i, j, k);
