@@ -76,6 +76,29 @@ constexpr std::size_t primitive_count(PrimitiveType type, std::size_t vertices) 
     }
 }
 
+/// The vertices the first `primitives` primitives of a splittable type read: a prefix of the
+/// stream (a fan's first vertex included), so primitive_count(type, vertices_used(type, p)) = p.
+constexpr std::size_t vertices_used(PrimitiveType type, std::size_t primitives) {
+    const std::size_t p = primitives;
+    switch (type) {
+    case PrimitiveType::Points:
+        return p;
+    case PrimitiveType::Lines:
+        return 2 * p;
+    case PrimitiveType::Triangles:
+        return 3 * p;
+    case PrimitiveType::TriangleStrip:
+    case PrimitiveType::TriangleFan:
+        return p ? p + 2 : 0;
+    case PrimitiveType::Quads:
+        return 4 * p;
+    case PrimitiveType::QuadStrip:
+        return p ? 2 * p + 2 : 0;
+    default:
+        return static_cast<std::size_t>(-1); // the whole stream
+    }
+}
+
 /// Sink: point(v), line(a, b, provoking), triangle(a, b, c, provoking, edge_bits).
 template <class Sink>
 void assemble(const AssemblyInput& in, Sink& sink) {

@@ -87,6 +87,8 @@ namespace {
 
 // Draws of fewer primitives are set up on the calling thread alone.
 constexpr std::size_t kParallelSetupMinimum = 1024;
+// Unindexed draws of at least twice this many vertices run the vertex stage by rounds.
+constexpr std::size_t kVerticesByRounds = 4096;
 
 void check_attribute(const AttributeArray& a, const char* name) {
     if (!a.data) return;
@@ -203,7 +205,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const Routines& routines = impl_->routines.get(key);
     const Layouts layouts = make_layouts(state, key);
 
-    // Vertex stage over every array vertex, in batches spread over the workers.
+    // Vertex stage over array vertices [v0, v1), in batches spread over the workers.
     VertexBuffer& vb = impl_->vertices;
     vb.reset(stream.vertex_count, layouts.vertex.count);
     const VertexTransforms transforms = make_vertex_transforms(state, key.normals);
@@ -211,11 +213,27 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const VertexStageInput vin{state,       key,    layouts.vertex,
                                transforms,  stream, index_target ? target.index_bits() : 0,
                                index_target};
-    constexpr std::size_t kJob = 16 * kVertexBatch;
-    const std::size_t jobs = (stream.vertex_count + kJob - 1) / kJob;
-    impl_->pool.run(jobs, [&](std::size_t j, int) {
-        run_vertex_stage(vin, vb, j * kJob, std::min(stream.vertex_count, (j + 1) * kJob));
-    });
+    const auto vertex_stage = [&](std::size_t v0, std::size_t v1) {
+        constexpr std::size_t kJob = 16 * kVertexBatch;
+        impl_->pool.run((v1 - v0 + kJob - 1) / kJob, [&](std::size_t j, int) {
+            run_vertex_stage(vin, vb, v0 + j * kJob, std::min(v1, v0 + (j + 1) * kJob));
+        });
+    };
+    // A large unindexed draw of independent primitives runs the vertex stage a round of
+    // primitives at a time, just before their set-up, which then reads vertices still in the
+    // caches (a whole draw's buffer, tens of bytes a vertex, would not be). Other draws (indices
+    // reach anywhere; quads are cut by a look at every vertex) transform all vertices first.
+    const bool by_rounds = stream.indices.empty() && splittable_assembly(type) &&
+                           type != PrimitiveType::Quads &&
+                           stream.vertex_count >= 2 * kVerticesByRounds;
+    std::size_t vertices_done = 0;
+    const auto vertices_for = [&](std::size_t primitive_end) { // of the rounds so far
+        if (!by_rounds) return;
+        const std::size_t v1 = std::min(stream.vertex_count, vertices_used(type, primitive_end));
+        if (v1 > vertices_done) vertex_stage(vertices_done, v1);
+        vertices_done = std::max(vertices_done, v1);
+    };
+    if (!by_rounds) vertex_stage(0, stream.vertex_count);
 
     DrawContext ctx;
     ctx.target = &target;
@@ -371,7 +389,17 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const std::size_t primitives = primitive_count(type, ain.count);
     const int parts = threads;
     if (parts == 1 || !splittable_assembly(type) || primitives < kParallelSetupMinimum) {
-        assemble(ain, stage);
+        if (!by_rounds) {
+            assemble(ain, stage);
+        } else {
+            for (std::size_t p0 = 0; p0 < primitives; p0 += PrimitiveStage::kBatchLimit) {
+                AssemblyInput range = ain;
+                range.first_primitive = p0;
+                range.primitive_end = std::min(primitives, p0 + PrimitiveStage::kBatchLimit);
+                vertices_for(range.primitive_end);
+                assemble(range, stage);
+            }
+        }
         flush();
         return;
     }
@@ -390,6 +418,7 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const std::size_t round = PrimitiveStage::kBatchLimit * static_cast<std::size_t>(parts);
     for (std::size_t p0 = 0; p0 < primitives; p0 += round) {
         const std::size_t p1 = std::min(primitives, p0 + round);
+        vertices_for(p1);
         impl_->pool.run(static_cast<std::size_t>(parts), [&](std::size_t k, int) {
             AssemblyInput range = ain;
             range.first_primitive = p0 + (p1 - p0) * k / static_cast<std::size_t>(parts);

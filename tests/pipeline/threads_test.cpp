@@ -58,8 +58,9 @@ TEST(Threads, ImageIsBitIdenticalFor124Threads) {
 // splittable types into consecutive ranges): every such type, unordered blending without a
 // depth test (any change of order shows), flat shading, polygon mode LINE with a stipple,
 // polygon offset and clipped geometry; the same image, depth and sample count at 1, 2 and 3
-// threads.
-void large_scene(Renderer& r, Framebuffer& fb) {
+// threads. `indexed`: each draw through indices 0..n-1; `quads` false leaves the quads out
+// (indexed quads are cut along the other diagonal, as in Mesa).
+void large_scene(Renderer& r, Framebuffer& fb, bool indexed = false, bool quads = true) {
     fb.clear_color({0.1f, 0.1f, 0.1f, 1});
     fb.clear_depth(1.0);
     std::mt19937 rng(7);
@@ -86,9 +87,11 @@ void large_scene(Renderer& r, Framebuffer& fb) {
             s.raster_ops.offset.units = 2.0f;
         }
         Mesh m;
-        for (int i = 0; i < 13000; ++i)
+        for (int i = 0; i < 13000; ++i) {
             m.vertex(pos(rng), pos(rng), z(rng), Rgba{c(rng), c(rng), c(rng), 0.6f});
-        r.draw(s, types[d % 7], m.stream(), fb);
+            if (indexed) m.indices.push_back(static_cast<std::uint32_t>(i));
+        }
+        if (quads || types[d % 7] != PrimitiveType::Quads) r.draw(s, types[d % 7], m.stream(), fb);
     }
 }
 
@@ -110,6 +113,25 @@ TEST(Threads, LargeDrawsSetUpInParallelGiveTheSameImage) {
     EXPECT_EQ(diff2, 0);
     EXPECT_EQ(diff3, 0);
     EXPECT_GT(drawn, 25000);
+}
+
+TEST(Threads, VertexStageByRoundsDrawsWhatTheWholeStreamDraws) {
+    // Large unindexed draws of independent primitives run the vertex stage a round of
+    // primitives at a time (renderer.cpp); the same draws through indices 0..n-1 transform every
+    // vertex first. Colour, depth and samples must agree, at 1 and 2 threads.
+    for (const int threads : {1, 2}) {
+        Framebuffer rounds(200, 150), whole(200, 150);
+        Renderer a(RendererOptions{threads}), b(RendererOptions{threads});
+        large_scene(a, rounds, false, false);
+        large_scene(b, whole, true, false);
+        EXPECT_EQ(a.samples_passed(), b.samples_passed());
+        int diff = 0;
+        for (int y = 0; y < 150; ++y)
+            for (int x = 0; x < 200; ++x)
+                diff += rounds.pixel(x, y) != whole.pixel(x, y) ||
+                        rounds.depth(x, y) != whole.depth(x, y);
+        EXPECT_EQ(diff, 0) << threads << " threads";
+    }
 }
 
 // One renderer drawing into targets of other sizes in turn (its tile bins change grid and keep
