@@ -747,7 +747,8 @@ void RasterChainImpl(const TriangleSetup& tri, const PixelRect& tile, const Draw
                 if (chain.rgb565) {
                     // dither_threshold(dither, x, y) of each lane, prepared with the program.
                     const float* thresholds =
-                        chain.thresholds[static_cast<std::size_t>(row.y & 3)].data() + (start & 3);
+                        (*chain.thresholds)[static_cast<std::size_t>(row.y & 3)].data() +
+                        (start & 3);
                     StoreRgb565(c, hn::LoadU(df, thresholds), row.live,
                                 ctx.target->color_row_bytes(row.y) + 2 * start);
                     continue;

@@ -317,10 +317,7 @@ SpanChain span_chain_of(const FragmentProgram& p, const StateKey& key, const Ren
     c.rgb565 = p.format->format == PixelFormat::Rgb565;
     c.rgba32f = p.format->format == PixelFormat::Rgba32F;
     c.dither = p.dither;
-    for (int y = 0; y < 4; ++y)
-        for (std::size_t x = 0; x < c.thresholds[0].size(); ++x)
-            c.thresholds[static_cast<std::size_t>(y)][x] =
-                dither_threshold(p.dither, static_cast<int>(x), y);
+    c.thresholds = &dither_thresholds(p.dither);
     c.clamp = p.clamp;
     if (p.dither && !c.rgb565) return c; // (RGBA8 is never dithered: dither.hpp)
     // Textures: every sampling unit prepared, and the environment chain FastTexEnv's, unit for
@@ -382,6 +379,18 @@ QuadFn depth_stage_fn(CompareFunc f, bool write) {
 }
 QuadFn stencil_depth_stage_fn(bool depth) {
     return depth ? &stencil_depth_stage<true> : &stencil_depth_stage<false>;
+}
+
+const DitherThresholds& dither_thresholds(bool dither) {
+    static constexpr auto make = [](bool d) {
+        DitherThresholds t{};
+        for (int y = 0; y < 4; ++y)
+            for (std::size_t x = 0; x < t[0].size(); ++x)
+                t[static_cast<std::size_t>(y)][x] = dither_threshold(d, static_cast<int>(x), y);
+        return t;
+    };
+    static constexpr DitherThresholds kOn = make(true), kOff = make(false);
+    return dither ? kOn : kOff;
 }
 
 void process_chain(FragmentQuad& q, const DrawContext& ctx) {

@@ -32,6 +32,11 @@ struct ActiveTexture {
 };
 
 /// A chain the span chain kernel covers (chain_span_kernel.hpp), stage by stage.
+/// dither_threshold(dither, x, y) for rows y = 0..3 and x = 0..67, made once: a span step of
+/// up to 64 lanes starting at x reads its thresholds from [y & 3][x & 3] on.
+using DitherThresholds = std::array<std::array<float, 68>, 4>;
+const DitherThresholds& dither_thresholds(bool dither);
+
 struct SpanChain {
     enum class Fog { None, PerVertex, Linear, Exp, Exp2 };
     bool on = false;
@@ -49,7 +54,7 @@ struct SpanChain {
     bool dither = false;
     // dither_threshold(dither, x, y) at x = k for row y & 3, k < 68: a step starting at x reads
     // its lanes' thresholds from [y & 3][x & 3] on (the pattern repeats every 4 pixels).
-    std::array<std::array<float, 68>, 4> thresholds{};
+    const DitherThresholds* thresholds = &dither_thresholds(false);
     bool rgba32f = false; // the target is RGBA32F (replace only), clamped when `clamp`
     bool clamp = true;
     std::uint32_t write_mask = ~0u; // RGBA8: the bytes the colour mask writes
