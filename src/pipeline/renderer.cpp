@@ -415,14 +415,23 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                            viewport_transform(state, target.width(), target.height()), part.batch,
                            part.bins, no_flush);
     }
+    // Primitives that share no vertex (points, lines, triangles): each range transforms its own
+    // vertices on the thread that sets them up, which then reads them from its own caches.
+    const bool own_vertices =
+        by_rounds && (type == PrimitiveType::Points || type == PrimitiveType::Lines ||
+                      type == PrimitiveType::Triangles);
     const std::size_t round = PrimitiveStage::kBatchLimit * static_cast<std::size_t>(parts);
     for (std::size_t p0 = 0; p0 < primitives; p0 += round) {
         const std::size_t p1 = std::min(primitives, p0 + round);
-        vertices_for(p1);
+        if (!own_vertices) vertices_for(p1);
         impl_->pool.run(static_cast<std::size_t>(parts), [&](std::size_t k, int) {
             AssemblyInput range = ain;
             range.first_primitive = p0 + (p1 - p0) * k / static_cast<std::size_t>(parts);
             range.primitive_end = p0 + (p1 - p0) * (k + 1) / static_cast<std::size_t>(parts);
+            if (own_vertices)
+                run_vertex_stage(
+                    vin, vb, vertices_used(type, range.first_primitive),
+                    std::min(stream.vertex_count, vertices_used(type, range.primitive_end)));
             assemble(range, *setup[k].stage);
         });
         flush_parts(setup);
