@@ -10,14 +10,22 @@ namespace candela::gl::api {
 
 void vertex(float x, float y, float z, float w) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { vertex(x, y, z, w); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { vertex(x, y, z, w); },
+                                       [=](ListBlock& b) {
+                                           b.vertex({x, y, z, w});
+                                       }))
+        return;
     // Outside Begin/End a vertex has no effect (the spec leaves it undefined; Mesa ignores it).
     if (ctx->immediate.active()) ctx->immediate.add_vertex({x, y, z, w}, ctx->current);
 }
 
 void color(float r, float g, float b, float a) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { color(r, g, b, a); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { color(r, g, b, a); },
+                                       [=](ListBlock& l) {
+                                           l.color({r, g, b, a});
+                                       }))
+        return;
     ctx->current.color = {r, g, b, a};
     ctx->immediate.touch(Immediate::kColor);
     if (ctx->immediate.active()) ctx->immediate.color_given();
@@ -26,7 +34,11 @@ void color(float r, float g, float b, float a) {
 
 void secondary_color(float r, float g, float b) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { secondary_color(r, g, b); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { secondary_color(r, g, b); },
+                                       [=](ListBlock& l) {
+                                           l.secondary_color({r, g, b, 1});
+                                       }))
+        return;
     ctx->current.secondary_color = {r, g, b, 1};
     ctx->immediate.touch(Immediate::kSecondaryColor);
     if (ctx->immediate.active()) ctx->immediate.secondary_color_given();
@@ -34,21 +46,34 @@ void secondary_color(float r, float g, float b) {
 
 void normal(float x, float y, float z) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { normal(x, y, z); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { normal(x, y, z); },
+                                       [=](ListBlock& l) {
+                                           l.normal({x, y, z});
+                                       }))
+        return;
     ctx->current.normal = {x, y, z};
     ctx->immediate.touch(Immediate::kNormal);
 }
 
 void tex_coord(float s, float t, float r, float q) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { tex_coord(s, t, r, q); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { tex_coord(s, t, r, q); },
+                                       [=](ListBlock& l) {
+                                           l.tex_coord(0, {s, t, r, q});
+                                       }))
+        return;
     ctx->current.tex_coord[0] = {s, t, r, q};
     ctx->immediate.touch(Immediate::kTexCoord0);
 }
 
 void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { multi_tex_coord(unit, s, t, r, q); })) return;
+    if (!ctx ||
+        ctx->compiled_in_block([=] { multi_tex_coord(unit, s, t, r, q); },
+                               [=](ListBlock& l) {
+                                   l.tex_coord(static_cast<long>(unit) - GL_TEXTURE0, {s, t, r, q});
+                               }))
+        return;
     const auto u = static_cast<long>(unit) - GL_TEXTURE0;
     if (u < 0 || u >= kMaxTextureUnits) return ctx->record_error(GL_INVALID_ENUM);
     ctx->current.tex_coord[static_cast<std::size_t>(u)] = {s, t, r, q};
@@ -57,21 +82,26 @@ void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
 
 void fog_coord(float c) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { fog_coord(c); })) return;
+    if (!ctx ||
+        ctx->compiled_in_block([=] { fog_coord(c); }, [=](ListBlock& l) { l.fog_coord(c); }))
+        return;
     ctx->current.fog_coord = c;
     ctx->immediate.touch(Immediate::kFogCoord);
 }
 
 void index(float c) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { index(c); })) return;
+    if (!ctx || ctx->compiled_in_block([=] { index(c); }, [=](ListBlock& l) { l.index(c); }))
+        return;
     ctx->current.index = c;
     ctx->immediate.touch(Immediate::kIndex);
 }
 
 void edge_flag(bool flag) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { edge_flag(flag); })) return;
+    if (!ctx ||
+        ctx->compiled_in_block([=] { edge_flag(flag); }, [=](ListBlock& l) { l.edge_flag(flag); }))
+        return;
     ctx->current.edge_flag = flag;
 }
 
@@ -94,16 +124,26 @@ extern "C" {
 
 void GLAPIENTRY glBegin(GLenum mode) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([=] { glBegin(mode); })) return;
-    if (ctx->reject_inside_begin_end()) return;
+    if (!ctx) return;
     const auto type = primitive_from_gl(mode);
+    if (ctx->lists.recording()) { // the block from here to glEnd may be prepared
+        const bool compile_only = ctx->compiled([=] { glBegin(mode); });
+        if (type) ctx->lists.open_block(*type);
+        if (compile_only) return;
+    }
+    if (ctx->reject_inside_begin_end()) return;
     if (!type) return ctx->record_error(GL_INVALID_ENUM);
     ctx->immediate.begin(*type);
 }
 
 void GLAPIENTRY glEnd(void) {
     Context* ctx = current_context();
-    if (!ctx || ctx->compiled([] { glEnd(); })) return;
+    if (!ctx) return;
+    if (ctx->lists.recording()) {
+        const bool compile_only = ctx->compiled_in_block([] { glEnd(); }, [](ListBlock&) {});
+        ctx->lists.close_block();
+        if (compile_only) return;
+    }
     if (!ctx->immediate.active()) return ctx->record_error(GL_INVALID_OPERATION);
     const PrimitiveType type = ctx->immediate.mode();
     ctx->draw(type, ctx->immediate.end());

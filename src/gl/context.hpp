@@ -10,10 +10,12 @@
 #include "gl/attrib_stack.hpp"
 #include "gl/client_arrays.hpp"
 #include "gl/client_attrib.hpp"
+#include "gl/current_attributes.hpp"
 #include "gl/display_lists.hpp"
 #include "gl/evaluators.hpp"
 #include "gl/feedback_select.hpp"
 #include "gl/immediate.hpp"
+#include "gl/list_block.hpp"
 #include "gl/matrix_stack.hpp"
 #include "gl/multisample.hpp"
 #include "gl/pixel_state.hpp"
@@ -36,24 +38,6 @@ inline constexpr std::size_t kModelviewStackDepth = 32;
 // The spec's minimum is 2 for these two; Mesa's depths, so programs written against it fit.
 inline constexpr std::size_t kProjectionStackDepth = 32;
 inline constexpr std::size_t kTextureStackDepth = 10;
-
-/// (0, 0, 0, 1) for every unit: the initial current texture coordinates.
-inline std::array<Vec4, kMaxTextureUnits> initial_tex_coords() {
-    std::array<Vec4, kMaxTextureUnits> t;
-    t.fill(Vec4{0, 0, 0, 1});
-    return t;
-}
-
-/// The current values of the vertex attributes (spec 2.7, Table 6.5 initial values).
-struct CurrentAttributes {
-    Vec4 color{1, 1, 1, 1};
-    Vec4 secondary_color{0, 0, 0, 1};
-    Vec3 normal{0, 0, 1};
-    std::array<Vec4, kMaxTextureUnits> tex_coord = initial_tex_coords();
-    float fog_coord = 0;
-    float index = 1;
-    bool edge_flag = true;
-};
 
 struct ClearValues {
     Rgba color{0, 0, 0, 0};
@@ -93,6 +77,14 @@ class Context {
     bool compiled(F&& replay) {
         if (!lists.recording()) return false;
         lists.record(std::forward<F>(replay));
+        return !lists.execute_while_compiling();
+    }
+    /// compiled() for a vertex or current-attribute call, which a glBegin ... glEnd block of a
+    /// display list may hold and still be prepared: feed(block) gives it to the open block.
+    template <class F, class G>
+    bool compiled_in_block(F&& replay, G&& feed) {
+        if (!lists.recording()) return false;
+        lists.record_in_block(std::forward<F>(replay), std::forward<G>(feed));
         return !lists.execute_while_compiling();
     }
     DisplayLists lists;

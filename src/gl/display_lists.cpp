@@ -1,6 +1,52 @@
 #include "gl/display_lists.hpp"
 
+#include "gl/list_block.hpp"
+
+#include <iterator>
+
 namespace candela::gl {
+
+DisplayLists::DisplayLists() = default;
+DisplayLists::~DisplayLists() = default;
+
+void DisplayLists::begin(GLuint name, GLenum mode) {
+    compiling_ = name;
+    mode_ = mode;
+    pending_ = std::make_shared<DisplayList>();
+    block_.reset();
+}
+
+void DisplayLists::record(std::function<void()> command) {
+    block_.reset(); // not a block's command: the block replays call by call
+    pending_->push_back(std::move(command));
+}
+
+void DisplayLists::record_in_block(std::function<void()> command,
+                                   const std::function<void(ListBlock&)>& feed) {
+    pending_->push_back(std::move(command));
+    if (block_) feed(*block_);
+}
+
+void DisplayLists::open_block(PrimitiveType mode) {
+    block_ = std::make_unique<ListBlock>(mode);
+    block_start_ = pending_->size() - 1;
+}
+
+void DisplayLists::close_block() {
+    if (!block_) return;
+    const auto first = pending_->begin() + static_cast<std::ptrdiff_t>(block_start_);
+    DisplayList commands(std::make_move_iterator(first), std::make_move_iterator(pending_->end()));
+    pending_->erase(first, pending_->end());
+    pending_->push_back(block_->finish(std::move(commands)));
+    block_.reset();
+}
+
+void DisplayLists::end() {
+    block_.reset(); // a glBegin without its glEnd in this list: recorded call by call
+    lists_[compiling_] = std::move(pending_);
+    names_.add(compiling_);
+    compiling_ = 0;
+}
 
 GLuint DisplayLists::generate(GLsizei range) {
     if (range <= 0) return 0;

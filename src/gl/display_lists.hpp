@@ -3,6 +3,7 @@
 // glEndList, each kept as a closure over copies of its arguments. Commands that the spec says are
 // executed immediately are simply never recorded.
 
+#include "candela/render_state.hpp" // PrimitiveType
 #include "gl/name_ranges.hpp"
 
 #include <GL/gl.h>
@@ -18,8 +19,13 @@ inline constexpr int kMaxListNesting = 64;
 
 using DisplayList = std::vector<std::function<void()>>;
 
+class ListBlock;
+
 class DisplayLists {
   public:
+    DisplayLists();
+    ~DisplayLists();
+
     bool compiling() const { return compiling_ != 0; }
     /// True while a recordable command should be recorded rather than (or as well as) run:
     /// compiling, and not replaying a list.
@@ -28,18 +34,21 @@ class DisplayLists {
     /// True while glCallList runs a list's commands (or a command runs unrecorded).
     bool replaying() const { return replay_depth_ != 0; }
 
-    void begin(GLuint name, GLenum mode) {
-        compiling_ = name;
-        mode_ = mode;
-        pending_ = std::make_shared<DisplayList>();
-    }
-    void record(std::function<void()> command) { pending_->push_back(std::move(command)); }
+    void begin(GLuint name, GLenum mode);
+    /// Records a command. Inside a glBegin ... glEnd block (open_block) it keeps the block
+    /// from being prepared: only the calls that record_in_block may be in one.
+    void record(std::function<void()> command);
+    /// A vertex or current-attribute call: recorded, and given to the open block, if any
+    /// (feed(block)).
+    void record_in_block(std::function<void()> command,
+                         const std::function<void(ListBlock&)>& feed);
+    /// glBegin(mode) was just recorded: the commands from it on may form a prepared block.
+    void open_block(PrimitiveType mode);
+    /// glEnd was just recorded: an open block's commands become the one that replays it
+    /// (list_block.hpp).
+    void close_block();
     /// glEndList: the new list replaces any list of that name.
-    void end() {
-        lists_[compiling_] = std::move(pending_);
-        names_.add(compiling_);
-        compiling_ = 0;
-    }
+    void end();
 
     /// glIsList: the name was generated or given a list, and not deleted since.
     bool exists(GLuint name) const { return names_.contains(name); }
@@ -70,6 +79,8 @@ class DisplayLists {
     NameRanges names_; // every name in use; lists_ holds those that were given a list
     std::map<GLuint, std::shared_ptr<const DisplayList>> lists_;
     std::shared_ptr<DisplayList> pending_;
+    std::unique_ptr<ListBlock> block_; // the glBegin ... glEnd being compiled, while preparable
+    std::size_t block_start_ = 0;      // its glBegin's index in pending_
     GLuint compiling_ = 0;
     GLenum mode_ = GL_COMPILE;
     int replay_depth_ = 0;

@@ -17,8 +17,12 @@ AttributeArray ImmediateAttribute::stream() const {
     if (varies_)
         return AttributeArray::array(reinterpret_cast<const float*>(values_.data()), components_,
                                      4);
+    return constant(first_);
+}
+
+AttributeArray ImmediateAttribute::constant(const Vec4& first) const {
     Vec4 c{0, 0, 0, 1};
-    std::memcpy(&c, &first_, sizeof(float) * static_cast<std::size_t>(components_));
+    std::memcpy(&c, &first, sizeof(float) * static_cast<std::size_t>(components_));
     return AttributeArray::value(c);
 }
 
@@ -50,6 +54,19 @@ void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     for (std::size_t u = 0; u < tex_.size(); ++u)
         tex_[u].add_if_touched<sizeof(Vec4)>(t & (kTexCoord0 << u), n, &c.tex_coord[u]);
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
+}
+
+void Immediate::current_constants(unsigned a, const CurrentAttributes& c, VertexStream& s) const {
+    // The sizes add_vertex gives each attribute.
+    if (a & kColor) s.color = color_.constant_of<sizeof(Vec4)>(&c.color);
+    if (a & kSecondaryColor)
+        s.secondary_color = secondary_.constant_of<sizeof(Vec4)>(&c.secondary_color);
+    if (a & kNormal) s.normal = normal_.constant_of<sizeof(Vec3)>(&c.normal);
+    if (a & kFogCoord) s.fog_coord = fog_.constant_of<sizeof(float)>(&c.fog_coord);
+    if (a & kIndex) s.color_index = index_.constant_of<sizeof(float)>(&c.index);
+    for (std::size_t u = 0; u < tex_.size(); ++u)
+        if (a & (kTexCoord0 << u))
+            s.tex_coord[u] = tex_[u].constant_of<sizeof(Vec4)>(&c.tex_coord[u]);
 }
 
 void Immediate::push_segment(std::size_t first, const LightingParams& params) {

@@ -68,8 +68,16 @@ class ImmediateAttribute {
     bool varies() const { return varies_; }
     /// The stream's view: an array while the values vary, else the constant.
     AttributeArray stream() const;
+    /// What stream() gives when every vertex brought the value at `given` (add_given's bytes).
+    template <std::size_t bytes>
+    AttributeArray constant_of(const void* given) const {
+        Vec4 v = fill_;
+        std::memcpy(static_cast<void*>(&v), given, bytes);
+        return constant(v);
+    }
 
   private:
+    AttributeArray constant(const Vec4& first) const;
     int components_;
     bool varies_ = false;
     Vec4 fill_;
@@ -106,6 +114,9 @@ class Immediate {
     void secondary_color_given() { secondary_given_ = true; }
     /// Ends the primitive; the stream views this object's buffers until the next begin().
     VertexStream end();
+    /// Sets the streams of `attributes` (touch bits) in `s` to what end() gives when no call
+    /// touched them between Begin and End: every vertex with the value current in `c`.
+    void current_constants(unsigned attributes, const CurrentAttributes& c, VertexStream& s) const;
 
   private:
     bool active_ = false, color_given_ = false, secondary_given_ = false;
