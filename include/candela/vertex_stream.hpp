@@ -44,6 +44,15 @@ struct AttributeArray {
     }
 };
 
+/// One of several draws merged into one stream (the GL layer merges consecutive glBegin/glEnd
+/// primitives): where its vertices start, and whether its colours came per vertex, which is
+/// what decides its quads' cut (pipeline/quad_cut.hpp).
+struct DrawRun {
+    std::size_t first_vertex = 0;
+    bool color_array = false;           // its primary colour was an array
+    bool secondary_color_array = false; // its secondary colour was an array
+};
+
 struct VertexStream {
     std::size_t vertex_count = 0; // vertices in the arrays (the range indices may refer to)
     AttributeArray position = AttributeArray::value({0, 0, 0, 1});
@@ -65,6 +74,10 @@ struct VertexStream {
     /// Lighting changes inside the stream, sorted by first_vertex; the array vertices before
     /// the first segment (all of them when empty) use the state's lighting.
     std::span<const LightingSegment> lighting_segments;
+    /// Unindexed GL_QUADS of several draws merged (ascending, the first at vertex 0, each a
+    /// whole number of quads): each run's quads are cut as that draw's would be. Empty: one
+    /// draw.
+    std::span<const DrawRun> draw_runs;
 
     /// Number of vertices the primitive assembly walks.
     std::size_t draw_count() const { return indices.empty() ? vertex_count : indices.size(); }

@@ -9,7 +9,7 @@ using namespace candela::gl;
 namespace candela::gl::api {
 
 void vertex(float x, float y, float z, float w) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { vertex(x, y, z, w); },
                                        [=](ListBlock& b) {
                                            b.vertex({x, y, z, w});
@@ -20,7 +20,7 @@ void vertex(float x, float y, float z, float w) {
 }
 
 void color(float r, float g, float b, float a) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { color(r, g, b, a); },
                                        [=](ListBlock& l) {
                                            l.color({r, g, b, a});
@@ -33,7 +33,7 @@ void color(float r, float g, float b, float a) {
 }
 
 void secondary_color(float r, float g, float b) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { secondary_color(r, g, b); },
                                        [=](ListBlock& l) {
                                            l.secondary_color({r, g, b, 1});
@@ -45,7 +45,7 @@ void secondary_color(float r, float g, float b) {
 }
 
 void normal(float x, float y, float z) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { normal(x, y, z); },
                                        [=](ListBlock& l) {
                                            l.normal({x, y, z});
@@ -56,7 +56,7 @@ void normal(float x, float y, float z) {
 }
 
 void tex_coord(float s, float t, float r, float q) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { tex_coord(s, t, r, q); },
                                        [=](ListBlock& l) {
                                            l.tex_coord(0, {s, t, r, q});
@@ -67,7 +67,7 @@ void tex_coord(float s, float t, float r, float q) {
 }
 
 void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx ||
         ctx->compiled_in_block([=] { multi_tex_coord(unit, s, t, r, q); },
                                [=](ListBlock& l) {
@@ -81,7 +81,7 @@ void multi_tex_coord(GLenum unit, float s, float t, float r, float q) {
 }
 
 void fog_coord(float c) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx ||
         ctx->compiled_in_block([=] { fog_coord(c); }, [=](ListBlock& l) { l.fog_coord(c); }))
         return;
@@ -90,7 +90,7 @@ void fog_coord(float c) {
 }
 
 void index(float c) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx || ctx->compiled_in_block([=] { index(c); }, [=](ListBlock& l) { l.index(c); }))
         return;
     ctx->current.index = c;
@@ -98,7 +98,7 @@ void index(float c) {
 }
 
 void edge_flag(bool flag) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx ||
         ctx->compiled_in_block([=] { edge_flag(flag); }, [=](ListBlock& l) { l.edge_flag(flag); }))
         return;
@@ -123,7 +123,7 @@ void rect(float x1, float y1, float x2, float y2) {
 extern "C" {
 
 void GLAPIENTRY glBegin(GLenum mode) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context(); // merged primitives stay kept (Context::end_primitive)
     if (!ctx) return;
     const auto type = primitive_from_gl(mode);
     if (ctx->lists.recording()) { // the block from here to glEnd may be prepared
@@ -137,7 +137,7 @@ void GLAPIENTRY glBegin(GLenum mode) {
 }
 
 void GLAPIENTRY glEnd(void) {
-    Context* ctx = current_context();
+    Context* ctx = vertex_context();
     if (!ctx) return;
     if (ctx->lists.recording()) {
         const bool compile_only = ctx->compiled_in_block([] { glEnd(); }, [](ListBlock&) {});
@@ -145,8 +145,7 @@ void GLAPIENTRY glEnd(void) {
         if (compile_only) return;
     }
     if (!ctx->immediate.active()) return ctx->record_error(GL_INVALID_OPERATION);
-    const PrimitiveType type = ctx->immediate.mode();
-    ctx->draw(type, ctx->immediate.end());
+    ctx->end_primitive();
 }
 
 } // extern "C"

@@ -110,6 +110,7 @@ const RenderState& Context::render_state() {
 }
 
 void Context::bind_drawable(int width, int height, ExternalColor external) {
+    flush_merged(); // into the drawable they were specified for
     if (framebuffer_ && framebuffer_->width() == width && framebuffer_->height() == height &&
         framebuffer_->config().color == color_format) {
         if (external.row0)
@@ -131,6 +132,61 @@ void Context::bind_drawable(int width, int height, ExternalColor external) {
         state.scissor.rect = ViewportRect{0, 0, width, height};
         drawable_bound_once_ = true;
     }
+}
+
+namespace {
+
+// Primitives of at most this many vertices are merged, up to this many vertices a stream.
+constexpr std::size_t kMergedPrimitiveVertices = 256;
+constexpr std::size_t kMergedStreamVertices = 4096;
+
+// The vertices of one primitive of a mergeable type (0: not merged).
+std::size_t vertices_per_primitive(PrimitiveType type) {
+    switch (type) {
+    case PrimitiveType::Points:
+        return 1;
+    case PrimitiveType::Lines:
+        return 2;
+    case PrimitiveType::Triangles:
+        return 3;
+    case PrimitiveType::Quads:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+} // namespace
+
+void Context::end_primitive() {
+    const PrimitiveType type = immediate.mode();
+    const VertexStream s = immediate.end();
+    const std::size_t per = vertices_per_primitive(type);
+    const bool mergeable = merge_primitives && per > 0 && render_mode.mode == GL_RENDER &&
+                           !lists.replaying() && s.lighting_segments.empty() &&
+                           s.vertex_count <= kMergedPrimitiveVertices;
+    if (!mergeable || (merged_count_ > 0 && merged_type_ != type)) flush_merged();
+    if (!mergeable) return draw(type, s);
+    // Whole primitives only: a last incomplete one is not drawn, and must not shift the next.
+    const std::size_t n = s.vertex_count - s.vertex_count % per;
+    if (n == 0) return;
+    if (merged_count_ == 0) {
+        merged_.begin(type);
+        merged_type_ = type;
+        merged_runs_.clear();
+    }
+    merged_runs_.push_back(
+        {merged_.size(), s.color.data != nullptr, s.secondary_color.data != nullptr});
+    merged_.append(immediate, n);
+    merged_count_ += n / per;
+    if (merged_.size() >= kMergedStreamVertices) flush_merged();
+}
+
+void Context::draw_merged() {
+    merged_count_ = 0;
+    VertexStream s = merged_.end();
+    if (merged_type_ == PrimitiveType::Quads) s.draw_runs = merged_runs_;
+    draw(merged_type_, s);
 }
 
 void Context::draw(PrimitiveType type, const VertexStream& stream) {
@@ -164,9 +220,15 @@ namespace {
 } // namespace
 
 Context* current_context() {
+    Context* ctx = g_current;
+    if (ctx) ctx->flush_merged();
+    return ctx;
+}
+Context* vertex_context() {
     return g_current;
 }
 void set_current_context(Context* ctx) {
+    if (g_current && g_current != ctx) g_current->flush_merged();
     g_current = ctx;
 }
 

@@ -186,6 +186,22 @@ class Context {
     /// Draw a stream with the current state (no-op without a drawable).
     void draw(PrimitiveType type, const VertexStream& stream);
 
+    /// glEnd: the primitive in `immediate` drawn, or (small points, lines, triangles and quads
+    /// without per-vertex material, in GL_RENDER mode, not from a display list) kept to be drawn
+    /// with the next ones of its type in one stream. Every command other than the vertex and
+    /// current-attribute ones draws what is kept first (current_context()), so the merged
+    /// primitives see the state they were specified in, in their order.
+    void end_primitive();
+    /// Whether end_primitive may keep primitives (false: each is drawn at its glEnd; tests
+    /// compare the two).
+    bool merge_primitives = true;
+    /// Draws the primitives end_primitive kept, if any.
+    void flush_merged() {
+        if (merged_count_ > 0) draw_merged();
+    }
+    /// Forgets them (OSMesaDestroyContext: the client's buffer may be gone already).
+    void discard_merged() { merged_count_ = 0; }
+
     /// Without a depth buffer the depth test always passes and nothing is written (4.1.6).
     bool has_depth_buffer() const { return depth_bits > 0; }
     /// Called by glFinish/glFlush to deliver the image (OSMesa copies into the client buffer).
@@ -202,10 +218,21 @@ class Context {
     std::unique_ptr<Framebuffer> framebuffer_;
     Renderer renderer_;
     std::vector<Rgba> pixel_colors_;
+    // Primitives kept by end_primitive: their vertices, type, and each one's run (quads).
+    void draw_merged();
+    Immediate merged_;
+    PrimitiveType merged_type_ = PrimitiveType::Points;
+    std::size_t merged_count_ = 0; // primitives kept
+    std::vector<DrawRun> merged_runs_;
 };
 
-/// The calling thread's current context, or null.
+/// The calling thread's current context, or null; the primitives it keeps merged are drawn
+/// first (Context::end_primitive).
 Context* current_context();
+/// The current context for the vertex and current-attribute commands (glBegin, glEnd, glVertex,
+/// glColor, ...), which leave merged primitives kept.
+Context* vertex_context();
+/// Makes `ctx` current; the context current before draws what it keeps merged.
 void set_current_context(Context* ctx);
 
 /// The current context for a command that display lists record and that is not allowed inside

@@ -69,6 +69,20 @@ void Immediate::current_constants(unsigned a, const CurrentAttributes& c, Vertex
             s.tex_coord[u] = tex_[u].constant_of<sizeof(Vec4)>(&c.tex_coord[u]);
 }
 
+void Immediate::append(const Immediate& e, std::size_t vertices) {
+    const std::size_t n = size();
+    for (std::size_t i = 0; i < vertices; ++i) {
+        position_.push_back(e.position_[i]);
+        color_.add(n + i, e.color_.value(i));
+        secondary_.add(n + i, e.secondary_.value(i));
+        normal_.add(n + i, e.normal_.value(i));
+        fog_.add(n + i, e.fog_.value(i));
+        index_.add(n + i, e.index_.value(i));
+        for (std::size_t u = 0; u < tex_.size(); ++u) tex_[u].add(n + i, e.tex_[u].value(i));
+        edge_flags_.push_back(e.edge_flags_[i]);
+    }
+}
+
 void Immediate::push_segment(std::size_t first, const LightingParams& params) {
     auto prepared = prepare_lighting(params);
     if (!segments_.empty() && segments_.back().first_vertex == first) {

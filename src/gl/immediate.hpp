@@ -62,6 +62,8 @@ class ImmediateAttribute {
     void add_if_touched(bool touched, std::size_t vertex, const void* given) {
         if (touched || varies_) add_given<bytes>(vertex, given);
     }
+    /// The value of vertex i.
+    const Vec4& value(std::size_t i) const { return varies_ ? values_[i] : first_; }
     /// One value a vertex from now on, whatever the values: the `vertices` added so far as an
     /// array of the first value.
     void make_array(std::size_t vertices);
@@ -114,6 +116,9 @@ class Immediate {
     void secondary_color_given() { secondary_given_ = true; }
     /// Ends the primitive; the stream views this object's buffers until the next begin().
     VertexStream end();
+    /// Appends the first `vertices` vertices of `ended` (an ended primitive without per-vertex
+    /// material) with their attributes, as add_vertex had given them here.
+    void append(const Immediate& ended, std::size_t vertices);
     /// Sets the streams of `attributes` (touch bits) in `s` to what end() gives when no call
     /// touched them between Begin and End: every vertex with the value current in `c`.
     void current_constants(unsigned attributes, const CurrentAttributes& c, VertexStream& s) const;

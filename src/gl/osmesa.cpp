@@ -240,6 +240,9 @@ OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs, OSMesaCo
 
 void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
     if (!c) return;
+    // Primitives kept merged and not flushed are dropped, not drawn: the client may have freed
+    // the buffer they would be drawn into (Mesa draws nothing after a destroy either).
+    c->gl.discard_merged();
     if (g_current_osmesa == c) {
         g_current_osmesa = nullptr;
         candela::gl::set_current_context(nullptr);
@@ -331,6 +334,7 @@ void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
 
 GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* w, GLint* h, GLint* bytes,
                                           void** buffer) {
+    if (c) c->gl.flush_merged(); // the buffer then holds every primitive given so far
     Framebuffer* fb = c ? c->gl.framebuffer() : nullptr;
     if (!fb || !c->gl.has_depth_buffer()) {
         if (w) *w = 0;
@@ -348,6 +352,7 @@ GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* w, GLint* h, G
 
 GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* w, GLint* h, GLint* format,
                                           void** buffer) {
+    if (c) c->gl.flush_merged();
     if (!c || !c->buffer) {
         if (w) *w = 0;
         if (h) *h = 0;
@@ -366,7 +371,9 @@ void GLAPIENTRY OSMesaColorClamp(GLboolean enable) {
     // As Mesa: the fragment colour clamp of the current context, TRUE or FIXED_ONLY (float
     // buffers then keep values beyond [0, 1]).
     OSMesaContext c = g_current_osmesa;
-    if (c) c->gl.clamp_fragment_color = enable ? GL_TRUE : GL_FIXED_ONLY;
+    if (!c) return;
+    c->gl.flush_merged(); // drawn with the clamp they were given under
+    c->gl.clamp_fragment_color = enable ? GL_TRUE : GL_FIXED_ONLY;
 }
 
 OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* name) {

@@ -17,26 +17,35 @@
 
 namespace candela::pipeline {
 
-inline bool colours_vary_per_vertex(const RenderState& s, const VertexStream& v) {
-    return s.lighting.enabled || v.color.data != nullptr ||
-           (s.color_sum.enabled && v.secondary_color.data != nullptr);
+inline bool colours_vary_per_vertex(const RenderState& s, bool color_array, bool secondary_array) {
+    return s.lighting.enabled || color_array || (s.color_sum.enabled && secondary_array);
 }
 
-/// Whether a vertex of the (transformed) buffer is outside a frustum or enabled user plane.
-inline bool any_vertex_clipped(const VertexBuffer& vb) {
-    for (std::size_t i = 0; i < vb.count(); ++i)
+/// Whether a vertex in [first, end) of the (transformed) buffer is outside a frustum or enabled
+/// user plane.
+inline bool any_vertex_clipped(const VertexBuffer& vb, std::size_t first, std::size_t end) {
+    for (std::size_t i = first; i < end; ++i)
         if (vb.codes()[i] & ~kNonFiniteCode) return true;
     return false;
 }
 
-inline QuadCut quad_cut(const RenderState& s, const VertexStream& v, const VertexBuffer& vb) {
+/// The cut of the draw made of vertices [first, end) whose colours were arrays or not.
+inline QuadCut quad_cut(const RenderState& s, const VertexStream& v, const VertexBuffer& vb,
+                        std::size_t first, std::size_t end, bool color_array,
+                        bool secondary_array) {
     const RasterState& r = s.raster;
     const bool pipeline = !v.indices.empty() || v.quads_cut_as_indexed ||
                           r.front_mode != PolygonMode::Fill || r.back_mode != PolygonMode::Fill ||
                           s.raster_ops.polygon_stipple.enabled ||
-                          (r.shade_model == ShadeModel::Flat && colours_vary_per_vertex(s, v)) ||
-                          any_vertex_clipped(vb);
+                          (r.shade_model == ShadeModel::Flat &&
+                           colours_vary_per_vertex(s, color_array, secondary_array)) ||
+                          any_vertex_clipped(vb, first, end);
     return pipeline ? QuadCut::AlongV1V3 : QuadCut::AlongV0V2UnderLast;
+}
+
+inline QuadCut quad_cut(const RenderState& s, const VertexStream& v, const VertexBuffer& vb) {
+    return quad_cut(s, v, vb, 0, vb.count(), v.color.data != nullptr,
+                    v.secondary_color.data != nullptr);
 }
 
 } // namespace candela::pipeline

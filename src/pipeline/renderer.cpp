@@ -147,6 +147,16 @@ void validate(const RenderState& s, const VertexStream& v) {
     }
     if (v.vertex_count >= (std::size_t{1} << 30))
         throw DrawError("draw: more than 2^30 vertices in one draw");
+    if (!v.draw_runs.empty() && !v.indices.empty())
+        throw DrawError("draw: draw_runs are for unindexed streams");
+    for (std::size_t i = 0; i < v.draw_runs.size(); ++i) {
+        const std::size_t first = v.draw_runs[i].first_vertex;
+        if ((i == 0 && first != 0) || (i > 0 && first <= v.draw_runs[i - 1].first_vertex) ||
+            first >= v.vertex_count || first % 4 != 0)
+            throw DrawError("draw: draw run " + std::to_string(i) + " starts at vertex " +
+                            std::to_string(first) +
+                            " (runs start at 0, ascend, hold whole quads and lie in the stream)");
+    }
 }
 
 // The state's key adjusted for the target: without a depth buffer the depth test passes and
@@ -213,8 +223,11 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     const VertexStageInput vin{state,       key,    layouts.vertex,
                                transforms,  stream, index_target ? target.index_bits() : 0,
                                index_target};
+    // Up to eight jobs' worth of vertices on the calling thread alone: its set-up reads them
+    // next, from its own caches (a worker's would come from another core).
     const auto vertex_stage = [&](std::size_t v0, std::size_t v1) {
         constexpr std::size_t kJob = 16 * kVertexBatch;
+        if (v1 - v0 <= 8 * kJob) return run_vertex_stage(vin, vb, v0, v1);
         impl_->pool.run((v1 - v0 + kJob - 1) / kJob, [&](std::size_t j, int) {
             run_vertex_stage(vin, vb, v0 + j * kJob, std::min(v1, v0 + (j + 1) * kJob));
         });
@@ -356,9 +369,12 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
                 tile_samples[tile] = q.samples_passed;
             };
             // Work too small to share (a few thousand pixels at most) stays on this thread:
-            // waking the others would cost more than it saves.
-            constexpr std::uint64_t kMinSharedArea = 4096;
-            if (box_area < kMinSharedArea)
+            // waking the others would cost more than it saves. So do primitives of a few pixels
+            // set up here: another core would read a set-up this one wrote for each, which
+            // costs more than drawing its pixels.
+            constexpr std::uint64_t kMinSharedArea = 4096, kMinSharedAreaPerPrimitive = 64;
+            if (box_area < kMinSharedArea ||
+                (setup_parts.size() == 1 && box_area < kMinSharedAreaPerPrimitive * primitives))
                 for (std::size_t i = 0; i < busy.size(); ++i) draw_tile(i, 0);
             else
                 impl_->pool.run_owned(parts, draw_tile);
@@ -385,6 +401,23 @@ void Renderer::draw(const RenderState& state, PrimitiveType type, const VertexSt
     ain.edge_flag = stream.edge_flag;
     ain.provoking = state.raster.provoking_vertex;
     ain.quads_follow = state.raster.quads_follow_provoking_vertex;
+    if (type == PrimitiveType::Quads && !stream.draw_runs.empty()) {
+        // Draws merged into one stream: each run's quads with the cut its draw would take.
+        const std::span<const DrawRun> runs = stream.draw_runs;
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const std::size_t first = runs[r].first_vertex;
+            const std::size_t end =
+                r + 1 < runs.size() ? runs[r + 1].first_vertex : stream.vertex_count;
+            AssemblyInput range = ain;
+            range.quad_cut = quad_cut(state, stream, vb, first, end, runs[r].color_array,
+                                      runs[r].secondary_color_array);
+            range.first_primitive = first / 4;
+            range.primitive_end = end / 4;
+            assemble(range, stage);
+        }
+        flush();
+        return;
+    }
     if (type == PrimitiveType::Quads) ain.quad_cut = quad_cut(state, stream, vb);
     const std::size_t primitives = primitive_count(type, ain.count);
     const int parts = threads;

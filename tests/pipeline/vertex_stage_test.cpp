@@ -212,5 +212,29 @@ TEST(VertexStage, UnsortedOrEmptyLightingSegmentsAreDrawErrors) {
                  DrawError);
 }
 
+TEST(VertexStage, MalformedDrawRunsAreDrawErrors) {
+    // Runs (merged draws of quads) start at 0, ascend, hold whole quads, lie in the stream and
+    // come without indices.
+    StageRun r = random_run(16);
+    Framebuffer fb(4, 4);
+    const auto draws = [&](std::span<const DrawRun> runs) {
+        r.stream.draw_runs = runs;
+        try {
+            Renderer(RendererOptions{1}).draw(r.state, PrimitiveType::Quads, r.stream, fb);
+            return true;
+        } catch (const DrawError&) {
+            return false;
+        }
+    };
+    const DrawRun good[] = {{0}, {4, true}, {12}};
+    EXPECT_TRUE(draws(good));
+    const DrawRun late[] = {{4}}, unsorted[] = {{0}, {8}, {8}}, partial[] = {{0}, {6}},
+                  beyond[] = {{0}, {16}};
+    EXPECT_FALSE(draws(late));
+    EXPECT_FALSE(draws(unsorted));
+    EXPECT_FALSE(draws(partial));
+    EXPECT_FALSE(draws(beyond));
+}
+
 } // namespace
 } // namespace candela::pipeline
