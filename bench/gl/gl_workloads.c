@@ -2,7 +2,7 @@
  * (gl_workloads_mesa) and against Candela's candela-gl (gl_workloads_candela); bench/gl/run.sh
  * runs both, Mesa under llvmpipe and softpipe, at the same thread count, and prints one table.
  *
- *   gl_workloads [--size N] [--seconds S] [WORKLOAD ...]
+ *   gl_workloads [--size N] [--seconds S] [WORKLOAD ...]   (GL_WORKLOADS_DUMP=DIR: frames as PPM)
  *
  * Each workload draws frames into an RGBA8 + 24-bit depth OSMesa buffer until S seconds have
  * passed (at least 3 frames after one warm-up frame) and prints one line:
@@ -472,6 +472,146 @@ static void list_lit_frame(int size) {
     glCallList(lit_list);
 }
 
+/* --- mesh_8_lights, strip_list_two_sided, clipped_mesh: large meshes (issue 14) ---------------
+   A 501 x 501 height field (500k triangles) with per-vertex normals, viewed in perspective. */
+
+enum { MESH_N = 501 };
+static float* mesh_vertices; /* xyz per grid point */
+static float* mesh_normals;
+static GLuint* mesh_indices; /* 3 per triangle */
+static GLuint mesh_list;
+
+static float mesh_height(float x, float y) {
+    return 0.15f * sinf(6.0f * x) * cosf(5.0f * y);
+}
+
+static void make_mesh(void) {
+    if (mesh_vertices) return;
+    mesh_vertices = malloc(sizeof(float) * 3 * MESH_N * MESH_N);
+    mesh_normals = malloc(sizeof(float) * 3 * MESH_N * MESH_N);
+    mesh_indices = malloc(sizeof(GLuint) * 6 * (MESH_N - 1) * (MESH_N - 1));
+    for (int j = 0; j < MESH_N; ++j)
+        for (int i = 0; i < MESH_N; ++i) {
+            const float x = -1.2f + 2.4f * (float)i / (MESH_N - 1);
+            const float y = -1.2f + 2.4f * (float)j / (MESH_N - 1);
+            float* p = mesh_vertices + 3 * (j * MESH_N + i);
+            float* n = mesh_normals + 3 * (j * MESH_N + i);
+            p[0] = x, p[1] = y, p[2] = mesh_height(x, y);
+            /* (-dh/dx, -dh/dy, 1), normalized */
+            const float dx = 0.9f * cosf(6.0f * x) * cosf(5.0f * y);
+            const float dy = -0.75f * sinf(6.0f * x) * sinf(5.0f * y);
+            const float len = sqrtf(dx * dx + dy * dy + 1.0f);
+            n[0] = -dx / len, n[1] = -dy / len, n[2] = 1.0f / len;
+        }
+    GLuint* t = mesh_indices;
+    for (int j = 0; j + 1 < MESH_N; ++j)
+        for (int i = 0; i + 1 < MESH_N; ++i) {
+            const GLuint a = (GLuint)(j * MESH_N + i), b = a + 1, c = a + MESH_N, d = c + 1;
+            *t++ = a, *t++ = b, *t++ = d;
+            *t++ = a, *t++ = d, *t++ = c;
+        }
+}
+
+/* Eight lights of every kind: three directional, three positional with attenuation, two spots. */
+static void eight_lights(void) {
+    for (int k = 0; k < 8; ++k) {
+        const GLenum light = GL_LIGHT0 + (GLenum)k;
+        const float color[4] = {0.08f + 0.03f * (float)k, 0.15f, 0.3f - 0.03f * (float)k, 1.0f};
+        glLightfv(light, GL_DIFFUSE, color);
+        glLightfv(light, GL_SPECULAR, color);
+        if (k < 3) {
+            const float dir[4] = {cosf((float)k), sinf((float)k), 1.0f, 0.0f};
+            glLightfv(light, GL_POSITION, dir);
+        } else {
+            const float pos[4] = {-1.5f + 0.5f * (float)(k - 3), 1.0f, 1.2f, 1.0f};
+            glLightfv(light, GL_POSITION, pos);
+            glLightf(light, GL_LINEAR_ATTENUATION, 0.3f);
+            if (k >= 6) {
+                const float spot[3] = {0.2f, -0.4f, -1.0f};
+                glLightfv(light, GL_SPOT_DIRECTION, spot);
+                glLightf(light, GL_SPOT_CUTOFF, 40.0f);
+                glLightf(light, GL_SPOT_EXPONENT, 8.0f);
+            }
+        }
+        glEnable(light);
+    }
+    const float spec[4] = {0.6f, 0.6f, 0.6f, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30.0f);
+    glEnable(GL_LIGHTING);
+}
+
+static void mesh_view(int size, float distance) {
+    begin_view(size, 0);
+    glEnable(GL_DEPTH_TEST);
+    glTranslatef(0.0f, 0.0f, -distance);
+    glRotatef(-35.0f, 1.0f, 0.0f, 0.0f);
+}
+
+static void mesh_arrays(void) {
+    make_mesh();
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, mesh_vertices);
+    glNormalPointer(GL_FLOAT, 0, mesh_normals);
+}
+
+static void mesh_8_lights_setup(int size) {
+    mesh_view(size, 2.6f);
+    eight_lights();
+    mesh_arrays();
+}
+
+static void mesh_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, 6 * (MESH_N - 1) * (MESH_N - 1), GL_UNSIGNED_INT, mesh_indices);
+}
+
+/* The same mesh as one triangle strip a row in a display list, lit on both sides, the rows'
+   colours tracked by COLOR_MATERIAL. */
+static void strip_list_two_sided_setup(int size) {
+    mesh_view(size, 2.6f);
+    eight_lights();
+    make_mesh();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    mesh_list = glGenLists(1);
+    glNewList(mesh_list, GL_COMPILE);
+    for (int j = 0; j + 1 < MESH_N; ++j) {
+        glColor3f(0.4f + 0.5f * (float)j / MESH_N, 0.6f, 0.8f - 0.5f * (float)j / MESH_N);
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 0; i < MESH_N; ++i) {
+            const int top = (j + 1) * MESH_N + i, bottom = j * MESH_N + i;
+            glNormal3fv(mesh_normals + 3 * top);
+            glVertex3fv(mesh_vertices + 3 * top);
+            glNormal3fv(mesh_normals + 3 * bottom);
+            glVertex3fv(mesh_vertices + 3 * bottom);
+        }
+        glEnd();
+    }
+    glEndList();
+}
+
+static void strip_list_frame(int size) {
+    (void)size;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glCallList(mesh_list);
+}
+
+/* The indexed mesh close enough to cross the near plane, cut by two user clip planes. */
+static void clipped_mesh_setup(int size) {
+    mesh_view(size, 0.9f);
+    eight_lights();
+    mesh_arrays();
+    const double plane0[4] = {1.0, 0.3, 0.0, 0.4}, plane1[4] = {-0.2, 1.0, 0.0, 0.5};
+    glClipPlane(GL_CLIP_PLANE0, plane0);
+    glClipPlane(GL_CLIP_PLANE1, plane1);
+    glEnable(GL_CLIP_PLANE0);
+    glEnable(GL_CLIP_PLANE1);
+}
+
 /* --- small_draws: many small draws and nothing between them (per-draw costs) ------------------ */
 
 enum { SMALL_DRAWS = 20000 };
@@ -773,6 +913,13 @@ static const Workload workloads[] = {
      state_changes_setup, state_changes_frame, 0},
     {"small_draws", "20k small glBegin/glEnd quads, no state change between them",
      small_draws_setup, small_draws_frame, 0},
+    /* Large meshes (issue 14). */
+    {"mesh_8_lights", "500k-triangle indexed mesh (glDrawElements), 8 lights of every kind",
+     mesh_8_lights_setup, mesh_frame, 0},
+    {"strip_list_two_sided", "the mesh as strips in a display list, two-sided, COLOR_MATERIAL",
+     strip_list_two_sided_setup, strip_list_frame, 0},
+    {"clipped_mesh", "the indexed mesh across the near plane and two user clip planes",
+     clipped_mesh_setup, mesh_frame, 0},
 };
 enum { WORKLOAD_COUNT = sizeof workloads / sizeof workloads[0] };
 
@@ -824,6 +971,19 @@ static int run(const Workload* w, int size, double seconds) {
     printf("%s %d %.3f %lu %u\n", w->name, frames, 1e3 * elapsed / frames, checksum(buffer, size),
            fragments);
     fflush(stdout);
+    /* GL_WORKLOADS_DUMP=DIR: the last frame of each RGBA8 workload as DIR/<name>.ppm, to look at. */
+    const char* dump = getenv("GL_WORKLOADS_DUMP");
+    if (dump && !rgb565 && !rgba_float) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s.ppm", dump, w->name);
+        FILE* f = fopen(path, "wb");
+        if (f) {
+            fprintf(f, "P6\n%d %d\n255\n", size, size);
+            for (int y = size - 1; y >= 0; --y) /* rows bottom-up in the buffer */
+                for (int x = 0; x < size; ++x) fwrite(buffer + ((size_t)y * size + x) * 4, 1, 3, f);
+            fclose(f);
+        }
+    }
     OSMesaDestroyContext(ctx);
     free(buffer);
     if (error != GL_NO_ERROR) {
