@@ -160,15 +160,15 @@ std::size_t vertices_per_primitive(PrimitiveType type) {
 
 void Context::end_primitive() {
     const PrimitiveType type = immediate.mode();
-    const VertexStream s = immediate.end();
-    const std::size_t per = vertices_per_primitive(type);
+    const std::size_t per = vertices_per_primitive(type), count = immediate.size();
     const bool mergeable = merge_primitives && per > 0 && render_mode.mode == GL_RENDER &&
-                           !lists.replaying() && s.lighting_segments.empty() &&
-                           s.vertex_count <= kMergedPrimitiveVertices;
+                           !lists.replaying() && !immediate.has_lighting_changes() &&
+                           count <= kMergedPrimitiveVertices;
     if (!mergeable || (merged_count_ > 0 && merged_type_ != type)) flush_merged();
-    if (!mergeable) return draw(type, s);
+    if (!mergeable) return draw(type, immediate.end());
+    immediate.finish();
     // Whole primitives only: a last incomplete one is not drawn, and must not shift the next.
-    const std::size_t n = s.vertex_count - s.vertex_count % per;
+    const std::size_t n = count - count % per;
     if (n == 0) return;
     if (merged_count_ == 0) {
         merged_.begin(type);
@@ -176,7 +176,7 @@ void Context::end_primitive() {
         merged_runs_.clear();
     }
     merged_runs_.push_back(
-        {merged_.size(), s.color.data != nullptr, s.secondary_color.data != nullptr});
+        {merged_.size(), immediate.color_array(), immediate.secondary_color_array()});
     merged_.append(immediate, n);
     merged_count_ += n / per;
     if (merged_.size() >= kMergedStreamVertices) flush_merged();

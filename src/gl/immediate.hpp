@@ -116,6 +116,13 @@ class Immediate {
     void secondary_color_given() { secondary_given_ = true; }
     /// Ends the primitive; the stream views this object's buffers until the next begin().
     VertexStream end();
+    /// Ends the primitive without making its stream (it is appended elsewhere).
+    void finish() { active_ = false; }
+    /// What end() would say: per-vertex material, and colours as arrays (given inside
+    /// Begin/End, or varying).
+    bool has_lighting_changes() const { return !segments_.empty(); }
+    bool color_array() const { return color_given_ || color_.varies(); }
+    bool secondary_color_array() const { return secondary_given_ || secondary_.varies(); }
     /// Appends the first `vertices` vertices of `ended` (an ended primitive without per-vertex
     /// material) with their attributes, as add_vertex had given them here.
     void append(const Immediate& ended, std::size_t vertices);
