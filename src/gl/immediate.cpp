@@ -30,6 +30,7 @@ void Immediate::begin(PrimitiveType mode) {
     active_ = true;
     color_given_ = secondary_given_ = false;
     touched_ = kAllAttributes; // the first vertex takes every attribute
+    tex_varies_ = false;
     mode_ = mode;
     // clear() keeps the capacity: steady-state immediate mode allocates nothing.
     position_.clear(), color_.clear(), secondary_.clear(), normal_.clear(), fog_.clear();
@@ -51,8 +52,13 @@ void Immediate::add_vertex(Vec4 p, const CurrentAttributes& c) {
     normal_.add_if_touched<sizeof(Vec3)>(t & kNormal, n, &c.normal);
     fog_.add_if_touched<sizeof(float)>(t & kFogCoord, n, &c.fog_coord);
     index_.add_if_touched<sizeof(float)>(t & kIndex, n, &c.index);
-    for (std::size_t u = 0; u < tex_.size(); ++u)
-        tex_[u].add_if_touched<sizeof(Vec4)>(t & (kTexCoord0 << u), n, &c.tex_coord[u]);
+    // The texture units only when a call touched one or one varies (most vertices: neither).
+    constexpr unsigned kAllTexCoords = ((1u << kMaxTextureUnits) - 1) * kTexCoord0;
+    if ((t & kAllTexCoords) || tex_varies_)
+        for (std::size_t u = 0; u < tex_.size(); ++u) {
+            tex_[u].add_if_touched<sizeof(Vec4)>(t & (kTexCoord0 << u), n, &c.tex_coord[u]);
+            tex_varies_ = tex_varies_ || tex_[u].varies();
+        }
     edge_flags_.push_back(c.edge_flag ? 1 : 0);
 }
 

@@ -132,6 +132,7 @@ class Immediate {
 
   private:
     bool active_ = false, color_given_ = false, secondary_given_ = false;
+    bool tex_varies_ = false; // some unit's coordinates vary (add_vertex looks at the units)
     unsigned touched_ = kAllAttributes;
     PrimitiveType mode_ = PrimitiveType::Points;
     std::vector<Vec4> position_;

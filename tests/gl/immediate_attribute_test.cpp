@@ -1,6 +1,7 @@
 // ImmediateAttribute: the vertices of one Begin/End hold an attribute as a constant until a
 // vertex brings another value (bit for bit), then as one value a vertex, the earlier vertices
 // keeping the first value.
+#include "gl/context.hpp"
 #include "gl/immediate.hpp"
 
 #include <gtest/gtest.h>
@@ -81,6 +82,33 @@ TEST(ImmediateAttribute, GivenComponentsAreComparedInPlaceAndTheRestIsTheFill) {
     ASSERT_NE(fog.stream().data, nullptr);
     EXPECT_EQ(fog.stream().data[4], 4.0f);
     EXPECT_EQ(fog.stream().data[7], 1.0f);
+}
+
+TEST(ImmediateAttribute, AVaryingTextureCoordinateIsKeptForVerticesThatDoNotTouchIt) {
+    // add_vertex looks at the texture units only when a call touched one or one varies: once
+    // unit 2 varies, every later vertex still takes its current value.
+    Immediate im;
+    im.begin(PrimitiveType::Points);
+    CurrentAttributes c;
+    c.tex_coord[2] = {1, 0, 0, 1};
+    im.add_vertex({0, 0, 0, 1}, c);
+    c.tex_coord[2] = {2, 0, 0, 1};
+    im.touch(Immediate::kTexCoord0 << 2);
+    im.add_vertex({1, 0, 0, 1}, c);
+    im.add_vertex({2, 0, 0, 1}, c); // untouched: the value it holds
+    c.normal = {0, 1, 0};
+    im.touch(Immediate::kNormal);
+    im.add_vertex({3, 0, 0, 1}, c); // another attribute touched
+    const VertexStream s = im.end();
+    ASSERT_EQ(s.vertex_count, 4u);
+    ASSERT_NE(s.tex_coord[2].data, nullptr);
+    const float* t = s.tex_coord[2].data;
+    for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(t[4 * v], v == 0 ? 1.0f : 2.0f) << "vertex " << v;
+    EXPECT_EQ(s.tex_coord[0].data, nullptr); // never varied: a constant
+    im.begin(PrimitiveType::Points); // the next Begin: constants again, every unit looked at
+    im.add_vertex({0, 0, 0, 1}, c);
+    im.add_vertex({1, 0, 0, 1}, c);
+    EXPECT_EQ(im.end().tex_coord[2].data, nullptr);
 }
 
 } // namespace
