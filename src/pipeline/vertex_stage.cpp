@@ -24,6 +24,22 @@ struct Soa4 {
 
 /// Gathers array vertices [begin, begin+n) of one attribute into four component arrays.
 void fetch(const AttributeArray& a, std::size_t begin, std::size_t n, Soa4& out) {
+    if (a.data && a.size == 4 && (a.stride == 4 || a.stride == 0)) {
+        // Four floats a vertex (immediate mode's arrays, most client arrays): one pass, each
+        // vertex's components to their arrays.
+        const float* __restrict src = a.data + begin * 4;
+        float* __restrict x = out.x;
+        float* __restrict y = out.y;
+        float* __restrict z = out.z;
+        float* __restrict w = out.w;
+        for (std::size_t i = 0; i < n; ++i) {
+            x[i] = src[4 * i];
+            y[i] = src[4 * i + 1];
+            z[i] = src[4 * i + 2];
+            w[i] = src[4 * i + 3];
+        }
+        return;
+    }
     for (int c = 0; c < 4; ++c) {
         float* dst = out.c(c);
         if (a.data && c < a.size) {
