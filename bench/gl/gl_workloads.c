@@ -971,7 +971,8 @@ static int run(const Workload* w, int size, double seconds) {
     printf("%s %d %.3f %lu %u\n", w->name, frames, 1e3 * elapsed / frames, checksum(buffer, size),
            fragments);
     fflush(stdout);
-    /* GL_WORKLOADS_DUMP=DIR: the last frame of each RGBA8 workload as DIR/<name>.ppm, to look at. */
+    /* GL_WORKLOADS_DUMP=DIR: the last frame of each RGBA8 workload as DIR/<name>.ppm, to look at.
+     */
     const char* dump = getenv("GL_WORKLOADS_DUMP");
     if (dump && !rgb565 && !rgba_float) {
         char path[4096];
