@@ -84,7 +84,8 @@ constexpr bool stores_unorm8(TextureFormat f) {
 }
 
 /// The four channels of an RGBA8 code word (R in the low byte) as the values they stand for:
-/// float(k) / 255 each, what convert_to_texel stores for an 8-bit format.
+/// float(k) / 255 each, what convert_to_texel stores for an 8-bit format (unorm_to_float(k, 8),
+/// kept as a table: the samplers read it per texel).
 struct Unorm8Values {
     std::array<float, 256> of{};
     constexpr Unorm8Values() {
@@ -97,7 +98,7 @@ inline Rgba decode_unorm8_texel(std::uint32_t code) {
     const auto& v = kUnorm8Values.of;
     return {v[code & 0xFFu], v[(code >> 8) & 0xFFu], v[(code >> 16) & 0xFFu], v[code >> 24]};
 }
-/// The code word of a stored 8-bit texel (each channel one of the values k / 255).
+/// The code word of a stored 8-bit texel: unorm_from_float(channel, 8) each (k for k / 255).
 std::uint32_t encode_unorm8_texel(const Rgba& texel);
 
 /// One mipmap level (or one cube face of one level). 1D and 2D images have depth 1; a 3D image

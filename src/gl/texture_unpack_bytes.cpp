@@ -1,6 +1,7 @@
 // The UNSIGNED_BYTE upload fast path (texture_unpack_bytes.hpp).
 #include "gl/texture_unpack_bytes.hpp"
 
+#include "candela/fixed/unorm_runtime.hpp"
 #include "gl/pixel_transfer.hpp"
 #include "gl/pixel_types.hpp"
 
@@ -176,8 +177,7 @@ void stored_codes_from_bytes(const PixelStoreModes& modes, int width, int height
         for (int v = 0; v < 256; ++v) {
             // A constant channel reads any code; a constant source channel is code 0 or 255.
             const int code = k >= 0 ? v : (k == -2 ? 255 : 0);
-            const float value = convert.from_unorm8(t, code);
-            const std::uint32_t mine = encode_unorm8_texel(Rgba{value, 0, 0, 0});
+            const std::uint32_t mine = unorm_from_float(convert.from_unorm8(t, code), 8);
             bits[static_cast<std::size_t>(t)][static_cast<std::size_t>(v)] = mine << (8 * t);
             identity = identity && mine == static_cast<std::uint32_t>(v);
         }

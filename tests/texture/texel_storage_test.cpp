@@ -3,6 +3,7 @@
 // Code words decode to k / 255 exactly and encode back; each entry point that takes stored
 // texels (from_stored, replace_stored, the constructors) packs them for the 8-bit formats, and
 // the ones that take code words refuse the other formats.
+#include "candela/fixed/unorm_runtime.hpp"
 #include "candela/texture.hpp"
 #include "colour_texture_formats.hpp"
 
@@ -25,6 +26,7 @@ TEST(TexelStorage, EveryCodeDecodesToItsQuotientAndEncodesBack) {
     for (std::uint32_t k = 0; k < 256; ++k) {
         const float want = static_cast<float>(static_cast<double>(k) / 255.0);
         EXPECT_EQ(kUnorm8Values.of[k], want) << k;
+        EXPECT_EQ(kUnorm8Values.of[k], unorm_to_float(k, 8)) << k; // the fixed module's rule
         const std::uint32_t word = k | (255 - k) << 8 | ((k * 7) & 255) << 16 | (k ^ 0x5A) << 24;
         EXPECT_EQ(encode_unorm8_texel(decode_unorm8_texel(word)), word) << k;
     }

@@ -3,6 +3,7 @@
 
 #include "candela/texture.hpp"
 
+#include "candela/fixed/unorm_runtime.hpp"
 #include "pipeline/texture/mipmap_kernel.hpp"
 
 #include <algorithm>
@@ -33,11 +34,8 @@ int floor_log2(int v) {
 } // namespace
 
 std::uint32_t encode_unorm8_texel(const Rgba& texel) {
-    // Each channel is some k / 255 (within half a code of k after the product); NaN gives 0.
-    const auto code = [](float v) {
-        const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-        return static_cast<std::uint32_t>(c * 255.0f + 0.5f);
-    };
+    // The fixed module's rule (clamped, NaN to 0, exact rounding): k for each stored k / 255.
+    const auto code = [](float v) { return unorm_from_float(v, 8); };
     return code(texel.r) | code(texel.g) << 8 | code(texel.b) << 16 | code(texel.a) << 24;
 }
 
